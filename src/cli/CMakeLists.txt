@@ -1,0 +1,10 @@
+# The marionette command line: thin wrappers over the core (and the viewer, when built).
+add_library(marionette_cli_commands STATIC
+  model_options.cpp
+  info_command.cpp
+  pose_command.cpp
+)
+target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11)
+
+add_executable(marionette main.cpp)
+target_link_libraries(marionette PRIVATE marionette_cli_commands)

@@ -1,0 +1,12 @@
+// Every subcommand registers itself on the top-level app; each lives in its own file.
+// A command's run function throws on failure; main turns that into a message and exit 1.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace marionette::cli {
+
+void addInfoCommand(CLI::App& app);
+void addPoseCommand(CLI::App& app);
+
+}  // namespace marionette::cli

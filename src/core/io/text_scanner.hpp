@@ -1,0 +1,55 @@
+// Line-by-line scanning of text files, shared by every text reader.
+//
+// Lines end in \n, \r\n or the end of the text (no final newline is fine). Fields are
+// separated by spaces or tabs. Numbers are parsed with std::from_chars (no locale, no
+// allocation) and must be finite and fit a float: NaN, Inf and 1e39 are errors that name
+// the file and line.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace marionette {
+
+// Reads a whole file; throws InputError(path, 0, ...) when it cannot be read.
+std::string readTextFile(const std::string& path);
+
+class TextScanner {
+public:
+    TextScanner(std::string_view text, std::string source) : text_(text), source_(std::move(source)) {}
+
+    // Advances to the next line; false at the end of the text. The line excludes its end
+    // of line and anything from a '#' on when comments are stripped.
+    bool nextLine();
+    int lineNumber() const { return line_; }
+    std::string_view line() const { return current_; }
+    // The part of the current line from the first '#' on (empty when there is none).
+    std::string_view comment() const { return comment_; }
+    // Splits the current line (without its comment) into fields; reuses the vector.
+    const std::vector<std::string_view>& fields();
+    bool blank();
+
+    [[noreturn]] void fail(const std::string& what) const { throw InputError(source_, line_, what); }
+    const std::string& source() const { return source_; }
+
+    float parseFloat(std::string_view field, const char* what) const;
+    std::int64_t parseInt(std::string_view field, const char* what) const;
+
+private:
+    std::string_view text_;
+    std::string source_;
+    std::size_t pos_ = 0;
+    int line_ = 0;
+    std::string_view current_, comment_;
+    std::vector<std::string_view> fields_;
+    bool split_ = false;
+};
+
+// For messages: the field, cut short when it is huge.
+std::string quoted(std::string_view field);
+
+}  // namespace marionette

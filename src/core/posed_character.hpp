@@ -1,0 +1,52 @@
+// One posed instance of a character: its pose, its current joint-to-world transforms T_j
+// and its skinned mesh. Several instances can share one Character.
+//
+// Changing the pose marks the instance dirty; update() (called by the accessors) redoes
+// forward kinematics and skinning once, however many joints changed in between.
+#pragma once
+
+#include "core/character.hpp"
+#include "core/pose.hpp"
+#include "core/skinning/skinning.hpp"
+
+namespace marionette {
+
+class PosedCharacter {
+public:
+    explicit PosedCharacter(CharacterPtr character);
+
+    const Character& character() const { return *character_; }
+    const CharacterPtr& characterPtr() const { return character_; }
+
+    const Pose& pose() const { return pose_; }
+    void setPose(const Pose& pose);
+    void resetPose();
+    // The assignment's setJointTransform: sets only the rotation part of joint j's local
+    // transform, R = Rz(rz) * Ry(ry) * Rx(rx).
+    void setJointTransform(int joint, float rx, float ry, float rz);
+
+    SkinningMethod skinningMethod() const { return method_; }
+    void setSkinningMethod(SkinningMethod method);
+
+    // Current joint-to-world T_j.
+    const AffineList& jointToWorld();
+    // M_j = T_j * B_j^-1.
+    const AffineList& skinTransforms();
+    // The skinned vertices, in the bind mesh's order.
+    const std::vector<Vec3>& positions();
+    // Per-face unit normals made from the skinned triangles.
+    const std::vector<Vec3>& faceNormals();
+
+private:
+    void update();
+
+    CharacterPtr character_;
+    Pose pose_;
+    SkinningMethod method_ = SkinningMethod::LinearBlend;
+    bool dirty_ = true;
+    bool normalsDirty_ = true;
+    AffineList world_, skin_;
+    std::vector<Vec3> positions_, faceNormals_;
+};
+
+}  // namespace marionette

@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The command line end to end: runs the real binary on real and broken files.
+set -u
+M=${MARIONETTE:?}
+C=${COURSE:?}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fails=0
+pass=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# expect_fail NAME REGEX CMD... : non-zero exit and stderr matching REGEX
+expect_fail() {
+  local name=$1 re=$2; shift 2
+  if "$@" >"$tmp/out" 2>"$tmp/err"; then bad "$name: exit 0"; return; fi
+  grep -Eq -- "$re" "$tmp/err" && ok || { bad "$name: stderr did not match '$re':"; cat "$tmp/err"; }
+}
+
+# --help everywhere
+"$M" --help | grep -q "info" && ok || bad "top-level --help lists info"
+for sub in info pose; do "$M" $sub --help | grep -q "MODEL" && ok || bad "$sub --help"; done
+
+# info on a course model
+"$M" info "$C/Model1" >"$tmp/info" || bad "info Model1 failed"
+grep -q "^joints: 18" "$tmp/info" && ok || bad "info joint count"
+grep -q "^vertices: 13336" "$tmp/info" && ok || bad "info vertex count"
+grep -q "^triangles: 26668" "$tmp/info" && ok || bad "info triangle count"
+grep -Eq "^influences per vertex: min [0-9]+, mean [0-9.]+, max 1[0-9]$" "$tmp/info" && ok || bad "info influences"
+grep -Eq "^weight row sums \(as in the file\): min 0\.99[0-9]+, max 1\.000[0-9]+" "$tmp/info" && ok || bad "info sums"
+"$M" info "$C/Model1.skel" | grep -q "^joints: 18" && ok || bad "info with .skel suffix"
+"$M" info --skel "$C/Model2.skel" --mesh "$C/Model2.obj" --weights "$C/Model2.attach" | grep -q "^vertices: 13336" && ok || bad "info explicit paths"
+"$M" info humanoid | grep -q "l_elbow" && ok || bad "info built-in"
+
+# pose: zero pose gives the bind mesh; a pose moves it
+"$M" pose "$C/Model1" -o "$tmp/bind.obj" || bad "pose bind failed"
+[ "$(grep -c '^v ' "$tmp/bind.obj")" = 13336 ] && ok || bad "pose vertex count"
+[ "$(grep -c '^f ' "$tmp/bind.obj")" = 26668 ] && ok || bad "pose face count"
+# 9 significant digits, and the bind pose reproduces the input within float precision
+paste <(grep '^v ' "$C/Model1.obj") <(grep '^v ' "$tmp/bind.obj") | awk '
+  { for (i = 2; i <= 4; i++) { d = $i - $(i + 4); if (d < 0) d = -d; if (d > 1e-5) bad++ } }
+  END { exit bad > 0 }' && ok || bad "bind pose does not reproduce the mesh"
+printf '0 0 0\n0 0 0\n0 0 0\n0.8 0 0\n' >"$tmp/p.pose"
+"$M" pose "$C/Model1" --pose "$tmp/p.pose" -o "$tmp/posed.obj" || bad "pose with pose file failed"
+cmp -s "$tmp/bind.obj" "$tmp/posed.obj" && bad "posed mesh equals bind mesh" || ok
+grep -q '^f 1 ' "$tmp/posed.obj" || grep -Eq '^f [0-9]+ [0-9]+ [0-9]+$' "$tmp/posed.obj" && ok || bad "faces 1-based"
+
+# bad input: file:line: message, exit non-zero, no output file
+cp "$C/Model1.obj" "$C/Model1.attach" "$tmp/"
+sed '3s/.*/0 0 0 99/' "$C/Model1.skel" >"$tmp/Model1.skel"
+expect_fail "bad parent" "Model1.skel:3: parent index 99 out of range" "$M" info "$tmp/Model1"
+printf '0 0 zz\n' >"$tmp/bad.pose"
+expect_fail "bad pose" "bad.pose:1: rz 'zz' is not a number" "$M" pose "$C/Model1" --pose "$tmp/bad.pose" -o "$tmp/never.obj"
+[ -e "$tmp/never.obj" ] && bad "partial output left behind" || ok
+ls "$tmp" | grep -q '\.tmp\.' && bad "temporary file left behind" || ok
+expect_fail "missing model" "no model" "$M" info "$tmp/nothing"
+expect_fail "missing file" "cannot open" "$M" info --skel "$C/Model1.skel" --mesh "$tmp/none.obj" --weights "$C/Model1.attach"
+: >"$tmp/empty.skel"
+expect_fail "empty skel" "empty.skel: no joints" "$M" info --skel "$tmp/empty.skel" --mesh "$C/Model1.obj" --weights "$C/Model1.attach"
+head -n 100 "$C/Model1.attach" >"$tmp/short.attach"
+expect_fail "short attach" "short.attach: 100 weight rows, but the mesh has 13336" "$M" info --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/short.attach"
+expect_fail "no output dir" "cannot create" "$M" pose "$C/Model1" -o /nonexistent-dir/x.obj
+expect_fail "pose needs -o" "output" "$M" pose "$C/Model1"
+
+echo "$pass passed, $fails failed"
+[ "$fails" -eq 0 ]

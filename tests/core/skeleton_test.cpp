@@ -1,0 +1,75 @@
+#include "core/skeleton.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/io/skel_reader.hpp"
+#include "core/pose.hpp"
+#include "test_util.hpp"
+
+using namespace marionette;
+
+namespace {
+// root at (1,0,0); a at +(0,1,0); b at +(0,0,2) under a; c at +(3,0,0) under root.
+Skeleton smallTree() { return parseSkel("1 0 0 -1\n0 1 0 0\n0 0 2 1\n3 0 0 0\n", "tree.skel"); }
+}  // namespace
+
+TEST(Skeleton, ChildrenAndRoot) {
+    const Skeleton s = smallTree();
+    EXPECT_EQ(s.root(), 0);
+    EXPECT_EQ(s.children(0), (std::vector<int>{1, 3}));
+    EXPECT_EQ(s.children(1), (std::vector<int>{2}));
+    EXPECT_TRUE(s.children(2).empty());
+    EXPECT_EQ(s.topologicalOrder(), (std::vector<int>{0, 1, 2, 3}));
+}
+
+TEST(Skeleton, BindWorldIsTheSumOfTranslations) {
+    const Skeleton s = smallTree();
+    EXPECT_TRUE(s.bindWorld(2).translation().isApprox(Vec3(1, 1, 2)));
+    EXPECT_TRUE(s.bindWorld(3).translation().isApprox(Vec3(4, 0, 0)));
+    for (int j = 0; j < s.size(); ++j)
+        EXPECT_TRUE((s.inverseBind(j) * s.bindWorld(j)).matrix().isIdentity(1e-6f));
+}
+
+TEST(Skeleton, ForwardKinematicsMatchesHandComputedValues) {
+    const Skeleton s = smallTree();
+    Pose pose = Pose::identity(s.size());
+    // Rotate the root 90 degrees about z: x -> y, y -> -x.
+    pose.setEuler(0, Vec3(0, 0, 1.5707963f));
+    // And joint a 90 degrees about x: its child's offset (0,0,2) -> (0,-2,0) in a's parent frame.
+    pose.setEuler(1, Vec3(1.5707963f, 0, 0));
+    AffineList world;
+    forwardKinematics(s, pose, world);
+    EXPECT_TRUE(world[0].translation().isApprox(Vec3(1, 0, 0), 1e-6f));
+    EXPECT_LT(world[1].translation().norm(), 1e-5f);  // (1,0,0) + Rz*(0,1,0) = (0,0,0)
+    // b: root + Rz*( (0,1,0) + Rx*(0,0,2) ) = (1,0,0) + Rz*(0,-1,0) = (1,0,0) + (1,0,0) = (2,0,0)
+    EXPECT_TRUE(world[2].translation().isApprox(Vec3(2, 0, 0), 1e-5f)) << world[2].translation().transpose();
+    EXPECT_TRUE(world[3].translation().isApprox(Vec3(1, 3, 0), 1e-5f));  // (1,0,0) + Rz*(3,0,0)
+}
+
+TEST(Skeleton, BindPoseFKTimesInverseBindIsIdentity) {
+    for (const Skeleton& sk : {smallTree(), readSkel(courseModel(1) + ".skel")}) {
+        AffineList world;
+        forwardKinematics(sk, Pose::identity(sk.size()), world);
+        for (int j = 0; j < sk.size(); ++j) EXPECT_TRUE((sk.inverseBind(j) * world[j]).matrix().isIdentity(1e-5f));
+    }
+}
+
+TEST(Skeleton, ParentAfterChildIsFine) {
+    // Joint 0's parent is joint 2, which comes later; joint 1 is the root.
+    const Skeleton s = parseSkel("0 1 0 2\n5 0 0 -1\n0 0 1 1\n", "late.skel");
+    EXPECT_EQ(s.root(), 1);
+    EXPECT_EQ(s.topologicalOrder(), (std::vector<int>{1, 2, 0}));
+    EXPECT_TRUE(s.bindWorld(0).translation().isApprox(Vec3(5, 1, 1)));
+}
+
+TEST(Skeleton, DeepChainHasNoRecursion) {
+    std::string text = "0 0 0 -1\n";
+    const int n = 200000;
+    for (int i = 1; i < n; ++i) text += "0 0.001 0 " + std::to_string(i - 1) + "\n";
+    const Skeleton s = parseSkel(text, "chain.skel");
+    EXPECT_EQ(s.size(), n);
+    EXPECT_NEAR(s.bindWorld(n - 1).translation().y(), 0.001f * (n - 1), 1.0f);
+    AffineList world;
+    forwardKinematics(s, Pose::identity(n), world);
+    EXPECT_EQ(static_cast<int>(world.size()), n);
+}
