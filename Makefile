@@ -8,7 +8,7 @@ ASAN_BUILD ?= build-asan
 JOBS      ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all build run test test-asan bench clean deps deps-test deps-asan
+.PHONY: all build run test test-asan fuzz bench clean deps deps-test deps-asan deps-fuzz
 
 all: build
 
@@ -18,6 +18,8 @@ deps-test:
 	@scripts/install-deps.sh test
 deps-asan:
 	@scripts/install-deps.sh asan
+deps-fuzz:
+	@scripts/install-deps.sh fuzz
 
 $(BUILD)/build.ninja:
 	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
@@ -40,6 +42,19 @@ test-asan: deps-asan $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  ctest --output-on-failure -j $(JOBS)
+
+# The libFuzzer targets (fuzz/): builds them, then runs each for FUZZ_SECONDS, seeded with
+# fuzz/corpus, the regression corpus and the course files (see fuzz/run.sh, docs/robustness.md).
+FUZZ_BUILD ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?=
+$(FUZZ_BUILD)/build.ninja:
+	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMARIONETTE_SANITIZE=ON -DMARIONETTE_FUZZ=ON -DMARIONETTE_GUI=OFF -DBUILD_TESTING=OFF $(CMAKE_FLAGS)
+
+fuzz: deps-fuzz $(FUZZ_BUILD)/build.ninja
+	cmake --build $(FUZZ_BUILD) -j $(JOBS) --target fuzzers
+	fuzz/run.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
 bench: build
 	@ls $(BUILD)/bin/bench_* >/dev/null 2>&1 || { echo "no benchmarks built"; exit 1; }

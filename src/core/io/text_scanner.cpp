@@ -1,5 +1,6 @@
 #include "core/io/text_scanner.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -11,10 +12,26 @@ namespace marionette {
 std::string readTextFile(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open file");
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // Read straight into a string of the file's size: a growing stream buffer would hold up
+    // to three times the file at its peak, which counts for a 10-million-vertex mesh.
+    std::string text;
+    in.seekg(0, std::ios::end);
+    const std::streamoff size = in ? static_cast<std::streamoff>(in.tellg()) : -1;
+    if (size > 0) {
+        in.seekg(0, std::ios::beg);
+        text.resize(static_cast<std::size_t>(size));
+        in.read(text.data(), size);
+        text.resize(static_cast<std::size_t>(in.gcount()));
+    }
+    // A pipe cannot seek, and a file may have grown: read whatever is left as a stream.
+    in.clear();
+    if (in.peek() != std::char_traits<char>::eof()) {
+        std::ostringstream rest;
+        rest << in.rdbuf();
+        text += std::move(rest).str();
+    }
     if (in.bad()) throw InputError(path, 0, "read error");
-    return std::move(ss).str();
+    return text;
 }
 
 bool TextScanner::nextLine() {
@@ -61,17 +78,47 @@ std::string quoted(std::string_view field) {
     return s + "'";
 }
 
+namespace {
+
+// from_chars rejects a leading '+'; drop one, but only one, and not before a '-' ("+-1").
+std::string_view withoutPlus(std::string_view f) {
+    if (f.size() >= 2 && f[0] == '+' && f[1] != '-' && f[1] != '+') f.remove_prefix(1);
+    return f;
+}
+
+// For a decimal that from_chars found out of range: whether it is too small (underflow,
+// harmless: it reads as zero) rather than too large. The magnitude is 10^(p + e), p the
+// place of the first nonzero digit (0 for 1.5, -3 for 0.001), e the exponent.
+bool underflows(std::string_view digits) {
+    if (!digits.empty() && digits[0] == '-') digits.remove_prefix(1);
+    const std::size_t expAt = digits.find_first_of("eE");
+    const std::string_view mantissa = digits.substr(0, expAt);
+    const std::size_t point = std::min(mantissa.find('.'), mantissa.size());
+    const std::size_t first = mantissa.find_first_not_of("0.");
+    if (first == std::string_view::npos) return true;  // all zeros: zero, never large
+    std::int64_t place = first < point ? static_cast<std::int64_t>(point - first - 1)
+                                       : -static_cast<std::int64_t>(first - point);
+    std::int64_t exponent = 0;
+    if (expAt != std::string_view::npos) {
+        std::string_view e = digits.substr(expAt + 1);
+        const bool negative = !e.empty() && e[0] == '-';
+        if (!e.empty() && (e[0] == '-' || e[0] == '+')) e.remove_prefix(1);
+        for (char c : e) exponent = std::min<std::int64_t>(exponent * 10 + (c - '0'), 1'000'000'000'000);
+        if (negative) exponent = -exponent;
+    }
+    return place + exponent < 0;
+}
+
+}  // namespace
+
 float TextScanner::parseFloat(std::string_view f, const char* what) const {
-    std::string_view digits = f;
-    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);  // from_chars rejects a leading '+'
+    const std::string_view digits = withoutPlus(f);
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (ec == std::errc::result_out_of_range) {
-        // Underflow (1e-400) is harmless: treat as zero. Overflow is an error.
-        const bool tiny = digits.find_first_of("eE") != std::string_view::npos &&
-                          digits.find('-', digits.find_first_of("eE")) != std::string_view::npos;
-        if (tiny) return 0.0f;
-        fail(std::string(what) + " " + quoted(f) + " is out of range");
+    if (ec == std::errc::result_out_of_range && ptr == digits.data() + digits.size()) {
+        // Underflow (1e-400, or a 0. followed by 400 zeros) is harmless: zero. Overflow is an error.
+        if (underflows(digits)) return 0.0f;
+        fail(std::string(what) + " " + quoted(f) + " is out of range (larger than a float can hold)");
     }
     if (ec != std::errc() || ptr != digits.data() + digits.size() || digits.empty())
         fail(std::string(what) + " " + quoted(f) + " is not a number");
@@ -82,8 +129,7 @@ float TextScanner::parseFloat(std::string_view f, const char* what) const {
 }
 
 std::int64_t TextScanner::parseInt(std::string_view f, const char* what) const {
-    std::string_view digits = f;
-    if (!digits.empty() && digits[0] == '+') digits.remove_prefix(1);
+    const std::string_view digits = withoutPlus(f);
     std::int64_t value = 0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
     if (ec == std::errc::result_out_of_range) fail(std::string(what) + " " + quoted(f) + " is out of range");
