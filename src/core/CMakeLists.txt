@@ -10,6 +10,15 @@ add_library(marionette_core STATIC
   character.cpp
   posed_character.cpp
   skinning/skinning.cpp
+  skinning/scalar_skinning.cpp
+  skinning/packed_skin.cpp
+  skinning/dual_quaternion.cpp
+  skinning/thread_pool.cpp
+  skinning/fast_skinning.cpp
+  skinning/kernels_sse2.cpp
+  skinning/kernels_avx2.cpp
+  skinning/kernels_avx512.cpp
+  skinning/random_rig.cpp
   io/text_scanner.cpp
   io/atomic_file.cpp
   io/skel_reader.cpp
@@ -23,4 +32,7 @@ add_library(marionette_core STATIC
   builtin/builtin_characters.cpp
 )
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# One file per instruction set, each compiled for its own; fast_skinning.cpp picks at run time.
+set_source_files_properties(skinning/kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+set_source_files_properties(skinning/kernels_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-mfma;-Wno-maybe-uninitialized")  # GCC 12 warns inside its own intrinsics
 target_link_libraries(marionette_core PUBLIC Eigen3::Eigen Threads::Threads)

@@ -31,9 +31,15 @@ void PosedCharacter::update() {
     if (!dirty_) return;
     forwardKinematics(character_->skeleton, pose_, world_);
     skinningTransforms(world_, character_->skeleton.inverseBinds(), skin_);
-    skinLinearBlendReference(character_->mesh.positions, character_->weights, skin_, positions_);
+    skin(packed(), method_, skin_, positions_, wantVertexNormals_ ? &vertexNormals_ : nullptr);
+    haveVertexNormals_ = wantVertexNormals_;
     dirty_ = false;
     normalsDirty_ = true;
+}
+
+const PackedSkin& PosedCharacter::packed() {
+    if (!packed_) packed_ = std::make_shared<const PackedSkin>(PackedSkin::fromCharacter(*character_));
+    return *packed_;
 }
 
 const AffineList& PosedCharacter::jointToWorld() {
@@ -49,6 +55,13 @@ const AffineList& PosedCharacter::skinTransforms() {
 const std::vector<Vec3>& PosedCharacter::positions() {
     update();
     return positions_;
+}
+
+const std::vector<Vec3>& PosedCharacter::vertexNormals() {
+    wantVertexNormals_ = true;
+    if (!haveVertexNormals_) dirty_ = true;
+    update();
+    return vertexNormals_;
 }
 
 const std::vector<Vec3>& PosedCharacter::faceNormals() {

@@ -1,0 +1,111 @@
+#include "core/skinning/fast_skinning.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/skinning/dual_quaternion.hpp"
+#include "core/skinning/kernel_args.hpp"
+
+namespace marionette {
+
+using namespace skinning_detail;
+
+const char* simdLevelName(SimdLevel level) {
+    switch (level) {
+        case SimdLevel::Sse2: return "sse2";
+        case SimdLevel::Avx2: return "avx2";
+        case SimdLevel::Avx512: return "avx512";
+        case SimdLevel::Best: return simdLevelName(bestSimdLevel());
+    }
+    return "?";
+}
+
+bool simdLevelSupported(SimdLevel level) {
+    switch (level) {
+        case SimdLevel::Sse2: return true;  // the x86-64 baseline
+        case SimdLevel::Avx2: return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+        case SimdLevel::Avx512: return __builtin_cpu_supports("avx512f");
+        case SimdLevel::Best: return true;
+    }
+    return false;
+}
+
+SimdLevel bestSimdLevel() {
+    static const SimdLevel best = simdLevelSupported(SimdLevel::Avx512) ? SimdLevel::Avx512
+                                  : simdLevelSupported(SimdLevel::Avx2) ? SimdLevel::Avx2
+                                                                        : SimdLevel::Sse2;
+    return best;
+}
+
+namespace {
+
+BlockKernel kernelFor(SimdLevel level) {
+    if (level == SimdLevel::Best || !simdLevelSupported(level)) level = bestSimdLevel();
+    switch (level) {
+        case SimdLevel::Avx512: return skinBlocksAvx512;
+        case SimdLevel::Avx2: return skinBlocksAvx2;
+        default: return skinBlocksSse2;
+    }
+}
+
+// Rows of `rows` elements, one entry per joint, padded to a multiple of the block width
+// (the permute kernels read whole 16-entry rows).
+void fillJointTable(SkinningMethod method, const AffineList& m, std::vector<float>& table, int& stride) {
+    const int joints = static_cast<int>(m.size());
+    stride = (joints + kBlock - 1) / kBlock * kBlock;
+    if (stride < 2 * kBlock) stride = 2 * kBlock;  // Permute32 reads two rows' worth
+    const int rows = method == SkinningMethod::LinearBlend ? kLbsRows : kDqsRows;
+    table.assign(static_cast<std::size_t>(rows) * stride + kBlock, 0.0f);
+    for (int j = 0; j < joints; ++j) {
+        if (method == SkinningMethod::LinearBlend) {
+            const float* col = m[j].matrix().data();  // column-major 4x4
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 3; ++r) table[static_cast<std::size_t>(c * 3 + r) * stride + j] = col[c * 4 + r];
+        } else {
+            const DualQuat dq = dualQuatFromTransform(m[j]);
+            const float e[8] = {dq.real.w(), dq.real.x(), dq.real.y(), dq.real.z(),
+                                dq.dual.w(), dq.dual.x(), dq.dual.y(), dq.dual.z()};
+            for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
+        }
+    }
+}
+
+// Blocks per thread below which waking another thread costs more than it saves.
+constexpr std::size_t kBlocksPerTask = 128;
+
+}  // namespace
+
+void skin(const PackedSkin& packed, SkinningMethod method, const AffineList& skinTransforms,
+          std::vector<Vec3>& positions, std::vector<Vec3>* normals, const SkinOptions& options) {
+    if (static_cast<int>(skinTransforms.size()) < packed.requiredJoints())
+        throw std::invalid_argument("skin: " + std::to_string(skinTransforms.size()) + " joint transforms, the weights use " +
+                                    std::to_string(packed.requiredJoints()));
+    if (normals && !packed.hasNormals()) throw std::invalid_argument("skin: normals asked of a positions-only PackedSkin");
+    positions.resize(packed.vertexCount());
+    if (normals) normals->resize(packed.vertexCount());
+    if (packed.vertexCount() == 0) return;
+
+    thread_local std::vector<float> table;
+    KernelArgs a;
+    fillJointTable(method, skinTransforms, table, a.tableStride);
+    a.method = method == SkinningMethod::LinearBlend ? KernelMethod::LinearBlend : KernelMethod::DualQuaternion;
+    a.blockRow = packed.blockRows().data();
+    a.joints = packed.joints().data();
+    a.weights = packed.weights().data();
+    a.bindPositions = packed.positions().data();
+    a.bindNormals = normals ? packed.normals().data() : nullptr;
+    a.table = table.data();
+    a.jointCount = static_cast<int>(skinTransforms.size());
+    a.vertexCount = static_cast<std::size_t>(packed.vertexCount());
+    a.outPositions = positions.data()->data();
+    a.outNormals = normals ? normals->data()->data() : nullptr;
+
+    const BlockKernel kernel = kernelFor(options.simd);
+    ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
+    const std::size_t blocks = static_cast<std::size_t>(packed.blockCount());
+    const int threads = options.maxThreads > 0 ? std::min(options.maxThreads, pool.threadCount()) : pool.threadCount();
+    const std::size_t grain = std::max(kBlocksPerTask, (blocks + threads - 1) / threads);
+    pool.parallelFor(blocks, grain, [&](std::size_t b0, std::size_t b1) { kernel(a, b0, b1); });
+}
+
+}  // namespace marionette

@@ -1,0 +1,54 @@
+// What a SIMD skinning kernel reads and writes, as raw pointers only.
+//
+// This header is shared by the dispatcher and by the per-instruction-set kernel files
+// (kernels_avx512.cpp, kernels_avx2.cpp, kernels_sse2.cpp). Those files are compiled with
+// their own -m flags, so they must not include Eigen or the standard containers: an inline
+// function compiled there with AVX-512 could be picked by the linker for the whole program
+// and crash an older CPU. Plain pointers keep them self-contained.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace marionette::skinning_detail {
+
+// Vertices are processed in blocks of kBlock lanes (one AVX-512 register; AVX2 and SSE
+// kernels take a block in 2 or 4 steps). Every per-block row below has kBlock entries.
+inline constexpr int kBlock = 16;
+
+// The joint table holds one row per transform element, each row with `tableStride`
+// entries (one per joint, padded with zeros to a multiple of kBlock):
+//   LBS: 12 rows, the 3x4 matrix M_j = T_j * B_j^-1 column by column
+//        (m00 m10 m20, m01 m11 m21, m02 m12 m22, t0 t1 t2);
+//   DQS: 8 rows, the unit dual quaternion (real w x y z, dual w x y z).
+inline constexpr int kLbsRows = 12;
+inline constexpr int kDqsRows = 8;
+
+enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion };
+
+struct KernelArgs {
+    KernelMethod method = KernelMethod::LinearBlend;
+    // Block b's influences are rows [blockRow[b], blockRow[b+1]) of `joints` and `weights`;
+    // a vertex with fewer influences than its block's widest one is padded with weight 0.
+    const std::uint32_t* blockRow = nullptr;
+    const std::int32_t* joints = nullptr;
+    const float* weights = nullptr;
+    // Bind positions (and normals) per block: x row, y row, z row.
+    const float* bindPositions = nullptr;
+    const float* bindNormals = nullptr;  // nullptr: positions only
+    const float* table = nullptr;
+    int tableStride = 0;
+    int jointCount = 0;
+    std::size_t vertexCount = 0;
+    float* outPositions = nullptr;  // vertexCount * 3 floats, x y z per vertex
+    float* outNormals = nullptr;    // same, or nullptr for positions only
+};
+
+// One instruction set's kernels: skins blocks [blockBegin, blockEnd).
+using BlockKernel = void (*)(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
+
+void skinBlocksSse2(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
+void skinBlocksAvx2(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
+void skinBlocksAvx512(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
+
+}  // namespace marionette::skinning_detail

@@ -1,0 +1,55 @@
+// The compact form of a character's bind mesh and weights that the fast kernels read,
+// built once per character (PosedCharacter does it on first use).
+//
+// Vertices keep the mesh's order and are grouped in blocks of 16 (one AVX-512 register).
+// Within a block everything is structure-of-arrays: a row of 16 x's, then y's, z's; one
+// row of 16 joint indices and one of 16 weights per influence. A block has as many
+// influence rows as its widest vertex; narrower vertices are padded with weight 0. In the
+// course models neighbouring vertices have similar influence counts, so the padding is
+// small (Model1: 5.64 influences on average, 6.9 rows a block) and no kernel branches per
+// vertex. Each vertex's influences are sorted heaviest first: DQS flips signs against the
+// first one.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/character.hpp"
+#include "core/math.hpp"
+#include "core/skin_weights.hpp"
+
+namespace marionette {
+
+class PackedSkin {
+public:
+    PackedSkin() = default;
+    // normals: one per vertex (normalized here), or empty for a positions-only skin.
+    // Throws std::invalid_argument when the sizes disagree.
+    PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, const SkinWeights& weights);
+    // The character's bind mesh with smooth (area-weighted) vertex normals.
+    static PackedSkin fromCharacter(const Character& c);
+
+    int vertexCount() const { return vertexCount_; }
+    int blockCount() const { return static_cast<int>(blockRow_.size()) - 1; }
+    bool hasNormals() const { return !normals_.empty(); }
+    // Skinning needs at least this many joint transforms (highest joint index + 1).
+    int requiredJoints() const { return requiredJoints_; }
+    // Influence rows over all blocks, times 16: the kernels' work, padding included.
+    std::size_t paddedInfluences() const { return joints_.size(); }
+
+    const std::vector<std::uint32_t>& blockRows() const { return blockRow_; }
+    const std::vector<std::int32_t>& joints() const { return joints_; }
+    const std::vector<float>& weights() const { return weights_; }
+    const std::vector<float>& positions() const { return positions_; }
+    const std::vector<float>& normals() const { return normals_; }
+
+private:
+    int vertexCount_ = 0;
+    int requiredJoints_ = 0;
+    std::vector<std::uint32_t> blockRow_{0};
+    std::vector<std::int32_t> joints_;
+    std::vector<float> weights_;
+    std::vector<float> positions_, normals_;
+};
+
+}  // namespace marionette

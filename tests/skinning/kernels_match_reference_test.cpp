@@ -1,0 +1,177 @@
+// Every kernel (each SIMD level this CPU runs, LBS and DQS, with and without normals, one
+// and several threads) matches the double-precision reference within 1e-5, on the course
+// models and on random rigs of awkward sizes.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/io/model_loader.hpp"
+#include "core/pose.hpp"
+#include "core/skinning/fast_skinning.hpp"
+#include "core/skinning/random_rig.hpp"
+#include "core/skinning/scalar_skinning.hpp"
+#include "double_reference.hpp"
+#include "test_util.hpp"
+
+using namespace marionette;
+using marionette::reference::ReferenceResult;
+
+namespace {
+
+constexpr double kTolerance = 1e-5;
+
+std::vector<SimdLevel> supportedLevels() {
+    std::vector<SimdLevel> out;
+    for (SimdLevel l : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512})
+        if (simdLevelSupported(l)) out.push_back(l);
+    return out;
+}
+
+struct Problem {
+    std::string name;
+    std::vector<Vec3> positions, normals;
+    SkinWeights weights;
+    AffineList transforms;
+};
+
+double maxError(const std::vector<Vec3>& got, const std::vector<Eigen::Vector3d>& want, int& worst,
+                const std::vector<double>* conditioning = nullptr) {
+    double err = 0.0;
+    for (std::size_t v = 0; v < want.size(); ++v) {
+        double e = (got[v].cast<double>() - want[v]).cwiseAbs().maxCoeff();
+        // A normalized normal is only as exact as the blended normal is long: float rounding
+        // of a short blended vector grows by 1/length when it is normalized.
+        if (conditioning) e *= std::min(1.0, (*conditioning)[v]);
+        if (e > err) {
+            err = e;
+            worst = static_cast<int>(v);
+        }
+    }
+    return err;
+}
+
+void expectMatches(const Problem& pb, SkinningMethod method) {
+    const ReferenceResult ref = method == SkinningMethod::LinearBlend
+                                    ? reference::linearBlendDouble(pb.positions, pb.normals, pb.weights, pb.transforms)
+                                    : reference::dualQuaternionDouble(pb.positions, pb.normals, pb.weights, pb.transforms);
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    ThreadPool pool(3);
+    for (SimdLevel level : supportedLevels()) {
+        for (int threads : {1, 3}) {
+            SkinOptions opt;
+            opt.pool = &pool;
+            opt.maxThreads = threads;
+            opt.simd = level;
+            const std::string what = pb.name + " " + skinningMethodName(method) + " " + simdLevelName(level) + " " +
+                                     std::to_string(threads) + " threads";
+            std::vector<Vec3> pos, nor, posOnly;
+            skin(packed, method, pb.transforms, pos, &nor, opt);
+            skin(packed, method, pb.transforms, posOnly, nullptr, opt);
+            ASSERT_EQ(pos.size(), ref.positions.size()) << what;
+            int worst = -1;
+            EXPECT_LE(maxError(pos, ref.positions, worst), kTolerance) << what << ", positions, vertex " << worst;
+            EXPECT_LE(maxError(posOnly, ref.positions, worst), kTolerance) << what << ", positions only, vertex " << worst;
+            EXPECT_LE(maxError(nor, ref.normals, worst, &ref.blendedNormalLength), kTolerance)
+                << what << ", normals, vertex " << worst;
+        }
+    }
+}
+
+Problem courseProblem(int model) {
+    ModelSource src;
+    src.prefix = courseModel(model);
+    const CharacterPtr c = loadCharacter(src);
+    Problem pb;
+    pb.name = "Model" + std::to_string(model);
+    pb.positions = c->mesh.positions;
+    vertexNormals(c->mesh.positions, c->mesh.triangles, pb.normals);
+    pb.weights = c->weights;
+    // A strong pose: every joint rotated, so every influence matters.
+    Pose pose = Pose::identity(c->skeleton.size());
+    for (int j = 0; j < c->skeleton.size(); ++j)
+        pose.setEuler(j, Vec3(0.3f + 0.05f * j, -0.4f + 0.03f * j, 0.7f - 0.06f * j));
+    AffineList world;
+    forwardKinematics(c->skeleton, pose, world);
+    skinningTransforms(world, c->skeleton.inverseBinds(), pb.transforms);
+    return pb;
+}
+
+Problem randomProblem(int vertices, int influences, int joints) {
+    RandomRig rig = makeRandomRig(vertices, influences, joints, 7u + static_cast<std::uint32_t>(joints));
+    Problem pb{"random " + std::to_string(vertices) + "x" + std::to_string(influences) + " J" + std::to_string(joints),
+               std::move(rig.positions), std::move(rig.normals), std::move(rig.weights), std::move(rig.skinTransforms)};
+    return pb;
+}
+
+}  // namespace
+
+TEST(KernelsMatchReference, CourseModelsLbs) {
+    for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), SkinningMethod::LinearBlend);
+}
+
+TEST(KernelsMatchReference, CourseModelsDqs) {
+    for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), SkinningMethod::DualQuaternion);
+}
+
+// Joint counts on both sides of each fetch path's limit (8, 16, 32 joints) and vertex
+// counts that leave partial blocks and partial SIMD steps.
+TEST(KernelsMatchReference, RandomRigs) {
+    const int shapes[][3] = {{1, 1, 1},     {5, 2, 3},     {17, 4, 8},    {333, 4, 9},  {1000, 3, 16},
+                             {1001, 8, 17}, {2050, 4, 32}, {999, 13, 33}, {4097, 6, 200}, {64, 20, 40}};
+    for (const auto& s : shapes) {
+        const Problem pb = randomProblem(s[0], s[1], s[2]);
+        expectMatches(pb, SkinningMethod::LinearBlend);
+        expectMatches(pb, SkinningMethod::DualQuaternion);
+    }
+}
+
+TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {
+    // Rows of 1..9 influences side by side: narrow vertices are padded in their block.
+    SkinWeights w;
+    std::vector<Vec3> p, n;
+    for (int v = 0; v < 40; ++v) {
+        std::vector<std::pair<std::uint32_t, float>> row;
+        for (int k = 0; k <= v % 9; ++k) row.emplace_back(static_cast<std::uint32_t>((v + 3 * k) % 12), 1.0f + k);
+        w.addRow(row);
+        p.emplace_back(0.1f * v, 1.0f - 0.05f * v, 0.3f);
+        n.emplace_back(1.0f, 0.2f * (v % 5), -0.3f);
+    }
+    normalizeRows(w, 0);
+    Problem pb{"mixed", p, n, w, randomRigidTransforms(12, 2.0f, 5)};
+    expectMatches(pb, SkinningMethod::LinearBlend);
+    expectMatches(pb, SkinningMethod::DualQuaternion);
+}
+
+TEST(KernelsMatchReference, FastLbsAgreesWithTheAssignmentsReference) {
+    const Problem pb = courseProblem(2);
+    std::vector<Vec3> fast, plain;
+    skin(PackedSkin(pb.positions, {}, pb.weights), SkinningMethod::LinearBlend, pb.transforms, fast);
+    skinLinearBlendReference(pb.positions, pb.weights, pb.transforms, plain);
+    ASSERT_EQ(fast.size(), plain.size());
+    for (std::size_t v = 0; v < fast.size(); ++v) ASSERT_TRUE(fast[v].isApprox(plain[v], 1e-5f)) << v;
+}
+
+TEST(KernelsMatchReference, ScalarBaselineMatchesToo) {
+    const Problem pb = randomProblem(500, 4, 20);
+    const ReferenceResult ref = reference::linearBlendDouble(pb.positions, pb.normals, pb.weights, pb.transforms);
+    std::vector<Vec3> pos, nor;
+    skinLinearBlendScalar(pb.positions, pb.normals, pb.weights, pb.transforms, pos, &nor);
+    int worst = -1;
+    EXPECT_LE(maxError(pos, ref.positions, worst), kTolerance) << worst;
+    EXPECT_LE(maxError(nor, ref.normals, worst, &ref.blendedNormalLength), kTolerance) << worst;
+}
+
+TEST(KernelsMatchReference, RejectsTooFewTransformsAndMissingNormals) {
+    const Problem pb = randomProblem(20, 2, 10);
+    const PackedSkin packed(pb.positions, {}, pb.weights);
+    std::vector<Vec3> pos, nor;
+    AffineList few(pb.transforms.begin(), pb.transforms.begin() + (packed.requiredJoints() - 1));
+    EXPECT_THROW(skin(packed, SkinningMethod::LinearBlend, few, pos), std::invalid_argument);
+    EXPECT_THROW(skin(packed, SkinningMethod::LinearBlend, pb.transforms, pos, &nor), std::invalid_argument);
+}
+
+TEST(KernelsMatchReference, Sse2IsAlwaysAvailable) {
+    EXPECT_TRUE(simdLevelSupported(SimdLevel::Sse2));
+    EXPECT_TRUE(simdLevelSupported(bestSimdLevel()));
+    EXPECT_NE(bestSimdLevel(), SimdLevel::Best);
+}
