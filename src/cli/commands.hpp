@@ -8,5 +8,6 @@ namespace marionette::cli {
 
 void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
+void addWeightsCommand(CLI::App& app);
 
 }  // namespace marionette::cli

@@ -30,6 +30,13 @@ add_library(marionette_core STATIC
   builtin/generalized_cylinder.cpp
   builtin/humanoid.cpp
   builtin/builtin_characters.cpp
+  weights/bone_segments.cpp
+  weights/weld.cpp
+  weights/occlusion_bvh.cpp
+  weights/cotangent_laplacian.cpp
+  weights/heat_sources.cpp
+  weights/bone_heat.cpp
+  weights/weight_agreement.cpp
 )
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # One file per instruction set, each compiled for its own; fast_skinning.cpp picks at run time.

@@ -1,10 +1,19 @@
 // Automatic skinning weights by bone heat diffusion (Baran & Popovic 2007, "Automatic
 // Rigging and Animation of 3D Characters").
 //
-// For each bone j, solve (D - L) w_j = D p_j on the mesh, where L is the cotangent
-// Laplacian, D is diagonal with D_ii = c / d(i)^2 when the nearest bone to vertex i is j
-// and visible from it (0 otherwise), and p_j indicates whether j is that nearest bone.
-// One sparse factorization of (D - L) is shared by every bone.
+// For each joint j, solve (-L + A H) w_j = A H p_j on the mesh, where L is the cotangent
+// Laplacian, A the vertex areas (so A^-1 L is the discrete Laplace operator), H is diagonal
+// with H_ii = c / d(i)^2, d(i) the distance from vertex i to its nearest bone that is
+// visible from it (no triangle crosses the segment between them; 0 when none is), and p_j
+// indicates whether that bone is owned by j (shared equally between bones at the same
+// distance). One sparse factorization of (-L + A H) serves every joint, and the weights sum
+// to 1 at every vertex because the p_j do.
+//
+// Bones are segments from a joint to each child, owned by the parent end (see
+// bone_segments.hpp for the root, leaves and zero-length bones). Imperfect meshes are
+// handled and reported in BoneHeatResult::notes: duplicate vertices are welded,
+// degenerate triangles skipped, cotangents clamped, and any connected piece that no bone is
+// visible from is heated from its nearest bones regardless of visibility.
 #pragma once
 
 #include <functional>
@@ -18,15 +27,18 @@
 namespace marionette {
 
 struct BoneHeatOptions {
-    float heatConstant = 1.0f;      // c in D_ii = c / d^2 (the paper uses 1)
+    float heatConstant = 1.0f;      // c in H_ii = c / d^2 (the paper uses 1)
     float minWeight = 1e-3f;        // smaller weights are dropped, then rows renormalized
     int maxInfluences = 8;          // keep the largest ones
+    // Length of a leaf joint's own bone, as a fraction of its incoming bone (0: leaves get no
+    // weight). The course files give hands and feet to the leaf joints, so the default does too.
+    float leafBoneFraction = 0.5f;
     // Called with a fraction in [0, 1] as the work progresses; may be empty.
     std::function<void(float)> progress;
 };
 
 struct BoneHeatResult {
-    SkinWeights weights;                // normalized rows, one per vertex
+    SkinWeights weights;                // normalized rows, one per vertex, joints in skeleton indices
     std::vector<std::string> notes;     // what was done about imperfect meshes, for the user
 };
 

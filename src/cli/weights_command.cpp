@@ -1,0 +1,147 @@
+// `marionette weights MODEL -o OUT.attach`: automatic skinning weights by bone heat diffusion.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/commands.hpp"
+#include "core/builtin/builtin_characters.hpp"
+#include "core/io/attach_reader.hpp"
+#include "core/io/model_loader.hpp"
+#include "core/io/obj_reader.hpp"
+#include "core/io/skel_reader.hpp"
+#include "core/weights/bone_heat.hpp"
+#include "core/weights/weight_agreement.hpp"
+
+namespace marionette::cli {
+
+namespace {
+
+struct WeightsArgs {
+    std::string model, skel, mesh, output, compare;
+    BoneHeatOptions heat;
+    bool progress = false;
+};
+
+// A bar on stderr, drawn only once the work has taken more than a moment, and only on a
+// terminal unless forced (a log file would fill with carriage returns).
+class ProgressBar {
+public:
+    explicit ProgressBar(bool forced)
+        : enabled_(forced || isatty(STDERR_FILENO)), delaySeconds_(forced ? 0.0 : kDelaySeconds) {}
+    ~ProgressBar() {
+        if (drawn_) std::fputc('\n', stderr);
+    }
+    void update(float fraction) {
+        if (!enabled_) return;
+        const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+        if (elapsed < delaySeconds_ && fraction < 1.0f) return;
+        if (!drawn_ && fraction >= 1.0f && elapsed < delaySeconds_) return;  // done before it was worth showing
+        const int filled = static_cast<int>(fraction * kWidth + 0.5f);
+        std::fprintf(stderr, "\rbone heat [%.*s%*s] %3d%%", filled, "##################################################",
+                     kWidth - filled, "", static_cast<int>(fraction * 100.0f + 0.5f));
+        std::fflush(stderr);
+        drawn_ = true;
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    static constexpr double kDelaySeconds = 0.3;
+    static constexpr int kWidth = 50;
+    bool enabled_;
+    double delaySeconds_;
+    bool drawn_ = false;
+    Clock::time_point start_ = Clock::now();
+};
+
+struct Input {
+    std::string name;
+    Skeleton skeleton;
+    Mesh mesh;
+};
+
+Input loadInput(const WeightsArgs& a) {
+    Input in;
+    if (!a.model.empty() && a.skel.empty() && a.mesh.empty()) {
+        const ModelSource src = ModelSource::fromArgument(a.model);
+        if (!src.builtin.empty()) {
+            const CharacterPtr c = makeBuiltinCharacter(src.builtin);
+            return {c->name, c->skeleton, c->mesh};
+        }
+        if (!std::filesystem::exists(src.prefix + ".skel"))
+            throw std::invalid_argument("no model '" + a.model + "': there is no " + src.prefix +
+                                        ".skel and no built-in character of that name");
+        in.name = src.prefix;
+        in.skeleton = readSkel(src.prefix + ".skel");
+        in.mesh = readObj(src.prefix + ".obj");
+        return in;
+    }
+    if (a.skel.empty() || a.mesh.empty()) throw CLI::ValidationError("weights: give a MODEL, or both --skel and --mesh");
+    in.name = a.mesh;
+    in.skeleton = readSkel(a.skel);
+    in.mesh = readObj(a.mesh);
+    return in;
+}
+
+void run(const WeightsArgs& a) {
+    Input in = loadInput(a);
+    ProgressBar bar(a.progress);
+    BoneHeatOptions options = a.heat;
+    options.progress = [&bar](float f) { bar.update(f); };
+    const auto start = std::chrono::steady_clock::now();
+    BoneHeatResult result = computeBoneHeatWeights(in.skeleton, in.mesh, options);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    bar.update(1.0f);
+
+    // The .attach format has no column for the root: its weight would be lost silently.
+    const auto root = static_cast<std::uint32_t>(in.skeleton.root());
+    int rootWeighted = 0;
+    for (int v = 0; v < result.weights.vertexCount(); ++v) rootWeighted += result.weights.weight(v, root) > 0.0f;
+    writeAttach(a.output, result.weights, in.skeleton.size());
+
+    const SkinWeights& w = result.weights;
+    std::printf("wrote %s: %d vertices, %d joints, up to %d influences per vertex, computed in %.3f s\n",
+                a.output.c_str(), w.vertexCount(), in.skeleton.size(), w.maxInfluences(), seconds);
+    for (const auto& note : result.notes) std::printf("note: %s\n", note.c_str());
+    if (rootWeighted > 0)
+        std::fprintf(stderr,
+                     "warning: the root joint '%s' owns bones, so %d vertices have weight on it, but .attach has no "
+                     "column for the root: on load those rows are renormalized over the other joints (rows with only "
+                     "root weight are written as zeros and follow the root). Give the root a zero-length child "
+                     "joint, as the course files do, to keep them.\n",
+                     in.skeleton.joint(static_cast<int>(root)).name.c_str(), rootWeighted);
+    if (!a.compare.empty()) {
+        SkinWeights reference = readAttach(a.compare, in.skeleton.size(), in.mesh.vertexCount());
+        normalizeRows(reference, root);
+        const WeightAgreement agreement = compareWeights(result.weights, reference);
+        std::printf("compared with %s: dominant joint agrees at %.1f%% of vertices, mean row distance %.3f\n",
+                    a.compare.c_str(), 100.0f * agreement.dominantJointAgreement, agreement.meanRowDistance);
+    }
+}
+
+}  // namespace
+
+void addWeightsCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("weights", "Compute skinning weights automatically (bone heat diffusion) and write .attach");
+    auto a = std::make_shared<WeightsArgs>();
+    cmd->add_option("MODEL", a->model, "A prefix P (reads P.skel and P.obj) or a built-in character's name");
+    cmd->add_option("--skel", a->skel, "Skeleton file (.skel)");
+    cmd->add_option("--mesh", a->mesh, "Bind-pose mesh (.obj)");
+    cmd->add_option("-o,--output", a->output, "Output weights (.attach)")->required();
+    cmd->add_option("--max-influences", a->heat.maxInfluences, "Keep at most this many joints per vertex")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
+    cmd->add_option("--min-weight", a->heat.minWeight, "Drop smaller weights (rows are renormalized)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 0.5f));
+    cmd->add_option("--leaf-bones", a->heat.leafBoneFraction,
+                    "Length of a leaf joint's own bone, as a fraction of its incoming bone (0: leaves get no weight)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 10.0f));
+    cmd->add_option("--compare", a->compare, "Reference .attach to compare with (dominant joint agreement, row distance)");
+    cmd->add_flag("--progress", a->progress, "Show the progress bar even when stderr is not a terminal");
+    cmd->final_callback([a] { run(*a); });
+}
+
+}  // namespace marionette::cli
