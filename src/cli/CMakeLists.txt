@@ -9,3 +9,10 @@ target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI1
 
 add_executable(marionette main.cpp)
 target_link_libraries(marionette PRIVATE marionette_cli_commands)
+
+# The renderer (src/render), when it is built: `marionette render`.
+if(TARGET marionette_render)
+  target_sources(marionette_cli_commands PRIVATE render_command.cpp)
+  target_link_libraries(marionette_cli_commands PUBLIC marionette_render)
+  target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_RENDER)
+endif()

@@ -10,4 +10,9 @@ void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
 void addWeightsCommand(CLI::App& app);
 
+#ifdef MARIONETTE_HAVE_RENDER
+// `render`: a picture of a posed character, offscreen (render_command.cpp).
+void addRenderCommand(CLI::App& app);
+#endif
+
 }  // namespace marionette::cli

@@ -15,6 +15,9 @@ int main(int argc, char** argv) {
     marionette::cli::addInfoCommand(app);
     marionette::cli::addPoseCommand(app);
     marionette::cli::addWeightsCommand(app);
+#ifdef MARIONETTE_HAVE_RENDER
+    marionette::cli::addRenderCommand(app);
+#endif
 #ifdef MARIONETTE_HAVE_VIEWER
     marionette::cli::addViewerCommands(app);
 #endif

@@ -1,0 +1,178 @@
+// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character, drawn
+// offscreen (EGL, Mesa's surfaceless platform: no display needed) by the viewer's renderer.
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+#include "core/io/pose_io.hpp"
+#include "core/posed_character.hpp"
+#include "render/legend.hpp"
+#include "render/legend_image.hpp"
+#include "render/offscreen_context.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_bounds.hpp"
+
+namespace marionette::cli {
+
+namespace {
+struct RenderArgs {
+    ModelOptions model;
+    std::string pose, output, size = "800x800", camera, colors = "plain", joint, method = "lbs";
+    std::vector<std::string> select;
+    bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
+    bool compare = false, noLegend = false;
+    int samples = 4, quality = 92;
+};
+
+void parseSize(const std::string& text, int& width, int& height) {
+    char x = 0, extra = 0;
+    std::istringstream in(text);
+    if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') || (in >> extra) || width < 1 || height < 1 ||
+        width > 16384 || height > 16384)
+        throw CLI::ValidationError("--size", "'" + text + "' is not WIDTHxHEIGHT with each 1..16384 (e.g. 800x600)");
+}
+
+// YAW,PITCH[,DISTANCE]: degrees, degrees, scene units.
+void applyCamera(const std::string& text, render::OrbitCamera& camera) {
+    std::istringstream in(text);
+    float values[3] = {0, 0, 0};
+    int count = 0;
+    std::string field;
+    while (std::getline(in, field, ',')) {
+        std::size_t used = 0;
+        float v = 0;
+        try {
+            v = std::stof(field, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (count == 3 || used == 0 || used != field.size() || !std::isfinite(v))
+            throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE] (degrees, degrees, units)");
+        values[count++] = v;
+    }
+    if (count < 2) throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE]");
+    camera.yaw = values[0] * 3.14159265f / 180.0f;
+    camera.pitch = std::clamp(values[1], -89.0f, 89.0f) * 3.14159265f / 180.0f;
+    if (count == 3) {
+        if (values[2] <= 0) throw CLI::ValidationError("--camera", "the distance must be positive");
+        camera.distance = values[2];
+    }
+}
+
+int jointIndex(const Skeleton& skeleton, const std::string& text, const char* option) {
+    const int byName = skeleton.find(text);
+    if (byName >= 0) return byName;
+    std::size_t used = 0;
+    int index = -1;
+    try {
+        index = std::stoi(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used == 0 || used != text.size() || index < 0 || index >= skeleton.size())
+        throw CLI::ValidationError(option, "no joint '" + text + "' (a name or an index 0.." +
+                                               std::to_string(skeleton.size() - 1) + ")");
+    return index;
+}
+
+void run(const RenderArgs& args) {
+    int width = 0, height = 0;
+    parseSize(args.size, width, height);
+    if (!render::isSupportedImagePath(args.output))
+        throw CLI::ValidationError("--output", "'" + args.output + "': the image type comes from the extension: .png, .jpg or .jpeg");
+    render::ViewOptions options;
+    if (!render::parseColorMode(args.colors.c_str(), options.colorMode))
+        throw CLI::ValidationError("--colors", "'" + args.colors + "' is not one of plain, joints, heat, dominant, influences");
+    if (!parseSkinningMethod(args.method, options.skinningMethod))
+        throw CLI::ValidationError("--method", "'" + args.method + "' is not lbs or dqs");
+
+    const CharacterPtr character = args.model.load();
+    for (const auto& w : character->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    PosedCharacter posed(character);
+    if (!args.pose.empty()) posed.setPose(readPose(args.pose, character->skeleton.size()));
+
+    if (!args.joint.empty()) {
+        options.heatJoint = jointIndex(character->skeleton, args.joint, "--joint");
+        options.selectedJoints.push_back(options.heatJoint);
+    }
+    for (const auto& s : args.select) options.selectedJoints.push_back(jointIndex(character->skeleton, s, "--select"));
+    options.showMesh = !args.skeleton;
+    options.showSkeleton = args.skeleton || args.withSkeleton;
+    options.showAxes = args.axes;
+    options.showFloor = !args.noFloor;
+    options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
+    options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
+
+    render::OffscreenContext context;
+    render::OffscreenFramebuffer framebuffer(width, height, args.samples);
+    render::Renderer renderer;
+
+    // Frame the rest pose and the pose together: the character stays where it would be
+    // unposed, and a raised limb still fits.
+    const int views = args.compare ? 2 : 1;
+    const render::Viewport first{0, 0, width / views, height};
+    render::OrbitCamera camera;
+    camera.yaw = 0.35f;
+    camera.pitch = 0.15f;
+    const Bounds rest = render::restBounds(posed), now = render::posedBounds(posed);
+    camera.frame({rest.min.cwiseMin(now.min), rest.max.cwiseMax(now.max)}, first.aspect());
+    if (!args.camera.empty()) applyCamera(args.camera, camera);
+
+    framebuffer.bind();
+    if (args.compare) {
+        // The same pose under both methods, side by side: LBS's candy-wrapper and lost volume next to DQS.
+        const SkinningMethod methods[2] = {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion};
+        for (int i = 0; i < 2; ++i) {
+            options.skinningMethod = methods[i];
+            const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
+            renderer.draw(posed, camera, options, {x0, 0, x1 - x0, height});
+        }
+    } else {
+        renderer.draw(posed, camera, options, first);
+    }
+    render::Image image = framebuffer.read();
+    if (args.compare) {
+        const int margin = std::max(4, height / 100);
+        render::drawCaption(image, margin, height - margin - std::max(1, (height + 499) / 500) * 20, "LBS");
+        render::drawCaption(image, width / 2 + margin, height - margin - std::max(1, (height + 499) / 500) * 20, "DQS");
+    }
+    // The legend goes beside the picture, in the background's darker color, never over the character.
+    if (!args.noLegend && options.showMesh)
+        image = render::withLegend(image, render::legendFor(*character, options.colorMode, options.effectiveHeatJoint()),
+                                   options.backgroundBottom);
+    render::writeImage(args.output, image, args.quality);
+}
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("render", "Render a posed character to a PNG or JPEG, offscreen (no display needed)");
+    auto args = std::make_shared<RenderArgs>();
+    args->model.add(*cmd);
+    cmd->add_option("--pose,-p", args->pose, "Pose file: one 'rx ry rz' line per joint, radians (default: bind pose)");
+    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required();
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
+    cmd->add_flag("--with-skeleton", args->withSkeleton, "Draw the skeleton over the mesh");
+    cmd->add_option("--camera", args->camera,
+                    "YAW,PITCH[,DISTANCE]: orbit angles in degrees about the character (0,0 looks along -Z), "
+                    "distance in model units (default: frame the character)");
+    cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
+    cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
+    cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
+    cmd->add_option("--method", args->method, "Skinning method: lbs or dqs")->capture_default_str();
+    cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
+    cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
+    cmd->add_option("--colors", args->colors, "Mesh colors: plain, joints (hue per joint, blended by weight), "
+                                              "heat (--joint's weights), dominant (strongest joint), "
+                                              "influences (joints per vertex)")->capture_default_str();
+    cmd->add_option("--joint", args->joint, "The joint (name or index) for --colors heat; also highlighted");
+    cmd->add_option("--select", args->select, "Joints (names or indices) to highlight in the skeleton view")->delimiter(',');
+    cmd->add_flag("--no-legend", args->noLegend, "No legend beside the picture (by default one is added for --colors other than plain)");
+    cmd->add_option("--samples", args->samples, "Multisampling: samples a pixel (1 = off)")->capture_default_str()->check(CLI::Range(1, 16));
+    cmd->add_option("--quality", args->quality, "JPEG quality 1..100")->capture_default_str()->check(CLI::Range(1, 100));
+    cmd->final_callback([args] { run(*args); });
+}
+
+}  // namespace marionette::cli

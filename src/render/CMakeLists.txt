@@ -1,0 +1,23 @@
+# marionette_render: turns posed characters into pixels. OpenGL 3.3 core through libepoxy;
+# knows no window. The offscreen context (EGL, Mesa's surfaceless platform) lives here too.
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_library(marionette_render STATIC
+  camera.cpp
+  view_options.cpp
+  weight_colors.cpp
+  legend.cpp
+  legend_image.cpp
+  skeleton_geometry.cpp
+  scene_bounds.cpp
+  image.cpp
+  offscreen_context.cpp
+  gl_program.cpp
+  shaders.cpp
+  primitives.cpp
+  floor_grid.cpp
+  character_buffers.cpp
+  renderer.cpp
+)
+target_link_libraries(marionette_render PUBLIC marionette_core PRIVATE PkgConfig::EPOXY PkgConfig::STB)

@@ -1,0 +1,171 @@
+#include "render/character_buffers.hpp"
+
+#include <epoxy/gl.h>
+
+#include "core/mesh.hpp"
+#include "render/weight_colors.hpp"
+
+namespace marionette::render {
+
+namespace {
+unsigned makeBuffer(GLenum target, const void* data, std::size_t bytes, GLenum usage) {
+    unsigned buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(target, buffer);
+    glBufferData(target, GLsizeiptr(bytes), data, usage);
+    return buffer;
+}
+
+unsigned makeTextureBuffer(unsigned buffer, GLenum format) {
+    unsigned texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(GL_TEXTURE_BUFFER, texture);
+    glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
+    return texture;
+}
+}  // namespace
+
+CharacterBuffers::CharacterBuffers(const Character& c)
+    : vertexCount_(c.mesh.vertexCount()), indexCount_(c.mesh.triangleCount() * 3) {
+    glGenVertexArrays(1, &vao_);
+    glBindVertexArray(vao_);
+    const auto& positions = c.mesh.positions;
+    std::vector<Vec3> normals;
+    vertexNormals(positions, c.mesh.triangles, normals);
+    const std::size_t vec3Bytes = positions.size() * sizeof(Vec3);
+    bindPositions_ = makeBuffer(GL_ARRAY_BUFFER, positions.data(), vec3Bytes, GL_STATIC_DRAW);
+    bindNormals_ = makeBuffer(GL_ARRAY_BUFFER, normals.data(), vec3Bytes, GL_STATIC_DRAW);
+    posedPositions_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STREAM_DRAW);
+    posedNormals_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STREAM_DRAW);
+    colors_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STATIC_DRAW);
+    pointAttribute(colors_, 2);
+
+    // Each vertex's (first entry, count) in the compressed rows.
+    const SkinWeights& w = c.weights;
+    std::vector<std::uint32_t> ranges(std::size_t(vertexCount_) * 2, 0);
+    if (w.vertexCount() == vertexCount_)
+        for (int v = 0; v < vertexCount_; ++v) {
+            ranges[2 * v] = w.offsets[v];
+            ranges[2 * v + 1] = w.offsets[v + 1] - w.offsets[v];
+        }
+    influences_ = makeBuffer(GL_ARRAY_BUFFER, ranges.data(), ranges.size() * sizeof(std::uint32_t), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(3);
+    glVertexAttribIPointer(3, 2, GL_UNSIGNED_INT, 0, nullptr);
+
+    indexBuffer_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, c.mesh.triangles.data(),
+                              c.mesh.triangles.size() * sizeof(Triangle), GL_STATIC_DRAW);
+    glBindVertexArray(0);
+
+    // A texture buffer may not be empty-sized on every driver: give each at least one entry.
+    std::vector<std::uint32_t> joints = w.joints;
+    std::vector<float> weights = w.weights;
+    if (joints.empty()) joints.push_back(0), weights.push_back(0.0f);
+    jointsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, joints.data(), joints.size() * sizeof(std::uint32_t), GL_STATIC_DRAW);
+    weightsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, weights.data(), weights.size() * sizeof(float), GL_STATIC_DRAW);
+    const std::size_t jointCount = std::max(c.skeleton.size(), 1);
+    matricesBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, nullptr, jointCount * 12 * sizeof(float), GL_STREAM_DRAW);
+    dualQuatsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, nullptr, jointCount * 8 * sizeof(float), GL_STREAM_DRAW);
+    jointsTexture_ = makeTextureBuffer(jointsBuffer_, GL_R32UI);
+    weightsTexture_ = makeTextureBuffer(weightsBuffer_, GL_R32F);
+    matricesTexture_ = makeTextureBuffer(matricesBuffer_, GL_RGBA32F);
+    dualQuatsTexture_ = makeTextureBuffer(dualQuatsBuffer_, GL_RGBA32F);
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+}
+
+CharacterBuffers::~CharacterBuffers() {
+    const unsigned textures[] = {jointsTexture_, weightsTexture_, matricesTexture_, dualQuatsTexture_};
+    glDeleteTextures(4, textures);
+    const unsigned buffers[] = {indexBuffer_, bindPositions_, bindNormals_, posedPositions_, posedNormals_, colors_,
+                                influences_,  jointsBuffer_,  weightsBuffer_, matricesBuffer_, dualQuatsBuffer_};
+    glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
+    glDeleteVertexArrays(1, &vao_);
+}
+
+void CharacterBuffers::pointAttribute(unsigned buffer, int location) {
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glEnableVertexAttribArray(GLuint(location));
+    glVertexAttribPointer(GLuint(location), 3, GL_FLOAT, GL_FALSE, sizeof(Vec3), nullptr);
+}
+
+void CharacterBuffers::useSkinnedPositions(const std::vector<Vec3>& positions, const std::vector<Vec3>* normals) {
+    glBindVertexArray(vao_);
+    const auto bytes = GLsizeiptr(std::size_t(vertexCount_) * sizeof(Vec3));
+    glBindBuffer(GL_ARRAY_BUFFER, posedPositions_);
+    glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_STREAM_DRAW);  // orphan: no wait on the last frame
+    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, positions.data());
+    pointAttribute(posedPositions_, 0);
+    if (normals) {
+        glBindBuffer(GL_ARRAY_BUFFER, posedNormals_);
+        glBufferData(GL_ARRAY_BUFFER, bytes, normals->data(), GL_STREAM_DRAW);
+        pointAttribute(posedNormals_, 1);
+    } else {
+        glDisableVertexAttribArray(1);  // flat shading makes its normals per face
+    }
+    glBindVertexArray(0);
+}
+
+void CharacterBuffers::useBindPositions(const AffineList& skinTransforms, SkinningMethod method) {
+    glBindVertexArray(vao_);
+    pointAttribute(bindPositions_, 0);
+    pointAttribute(bindNormals_, 1);
+    glBindVertexArray(0);
+    if (method == SkinningMethod::LinearBlend) {
+        std::vector<float> rows;
+        rows.reserve(skinTransforms.size() * 12);
+        for (const Affine& m : skinTransforms)
+            for (int r = 0; r < 3; ++r)
+                for (int col = 0; col < 4; ++col) rows.push_back(m.matrix()(r, col));
+        glBindBuffer(GL_TEXTURE_BUFFER, matricesBuffer_);
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(rows.size() * sizeof(float)), rows.data());
+    } else {
+        // The unit dual quaternion of a rigid M = [R | t]: real part q = R, dual part 0.5 * (t, 0) * q.
+        std::vector<float> dq;
+        dq.reserve(skinTransforms.size() * 8);
+        for (const Affine& m : skinTransforms) {
+            const Quat q = Quat(m.rotation()).normalized();
+            const Vec3 t = m.translation();
+            const Quat d = Quat(0.0f, 0.5f * t.x(), 0.5f * t.y(), 0.5f * t.z()) * q;
+            for (float f : {q.x(), q.y(), q.z(), q.w(), d.x(), d.y(), d.z(), d.w()}) dq.push_back(f);
+        }
+        glBindBuffer(GL_TEXTURE_BUFFER, dualQuatsBuffer_);
+        glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(dq.size() * sizeof(float)), dq.data());
+    }
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void CharacterBuffers::useColors(const Character& c, ColorMode mode, int heatJoint, const Vec3& plain) {
+    if (haveColors_ && mode == colorMode_ && heatJoint == colorJoint_ && plain == plainColor_) return;
+    const std::vector<Vec3> colors = vertexColors(c, mode, heatJoint, plain);
+    glBindBuffer(GL_ARRAY_BUFFER, colors_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(colors.size() * sizeof(Vec3)), colors.data());
+    haveColors_ = true;
+    colorMode_ = mode;
+    colorJoint_ = heatJoint;
+    plainColor_ = plain;
+}
+
+void CharacterBuffers::bindTextures() const {
+    const std::pair<int, unsigned> units[] = {{kUnitJoints, jointsTexture_},
+                                              {kUnitWeights, weightsTexture_},
+                                              {kUnitMatrices, matricesTexture_},
+                                              {kUnitDualQuats, dualQuatsTexture_}};
+    for (const auto& [unit, texture] : units) {
+        glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+        glBindTexture(GL_TEXTURE_BUFFER, texture);
+    }
+    glActiveTexture(GL_TEXTURE0);
+}
+
+void CharacterBuffers::drawTriangles() const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, indexCount_, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+}
+
+void CharacterBuffers::drawPoints() const {
+    glBindVertexArray(vao_);
+    glDrawArrays(GL_POINTS, 0, vertexCount_);
+    glBindVertexArray(0);
+}
+
+}  // namespace marionette::render

@@ -1,0 +1,23 @@
+// Puts a Legend beside a rendered image: a panel on the right with the title, a swatch per
+// entry (a color ramp for a continuous legend) and its label, so it never covers the
+// character. Used by `marionette render`, which has no UI toolkit; the viewer draws the same
+// Legend with ImGui.
+#pragma once
+
+#include <string>
+
+#include "render/image.hpp"
+#include "render/legend.hpp"
+
+namespace marionette::render {
+
+// The image widened by the legend's panel (in `panelColor`), text scaled with the image
+// height (1x up to 500 pixels, 2x up to 1000, ...), entries wrapped into more columns when
+// one is not tall enough. An empty legend gives the image unchanged.
+Image withLegend(const Image& image, const Legend& legend, const Vec3& panelColor);
+
+// Writes `text` with its top-left corner at (x, y) on a translucent dark box, at the same
+// image-dependent scale as the legend (a caption like "LBS" over a split view).
+void drawCaption(Image& image, int x, int y, const std::string& text);
+
+}  // namespace marionette::render

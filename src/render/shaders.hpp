@@ -1,0 +1,20 @@
+// The renderer's GLSL 3.30 sources (internal).
+#pragma once
+
+namespace marionette::render::shaders {
+
+// The skinned mesh: vertex (optionally skinning on the GPU), geometry (per-face normals
+// for flat shading), and the lit fragment shader shared with the skeleton's solids.
+extern const char* const kMeshVertex;
+extern const char* const kMeshGeometry;
+extern const char* const kLitFragment;
+// Spheres, boxes and axis bars: positions and normals through one model-view matrix.
+extern const char* const kSolidVertex;
+// Floor grid lines: colored lines that fade with distance from the grid's center.
+extern const char* const kLineVertex;
+extern const char* const kLineFragment;
+// The background: one full-viewport triangle with a vertical gradient.
+extern const char* const kBackgroundVertex;
+extern const char* const kBackgroundFragment;
+
+}  // namespace marionette::render::shaders

@@ -1,0 +1,17 @@
+# Renderer tests. The offscreen ones draw through EGL on Mesa's surfaceless platform, so they
+# need no display and run inside `make test` anywhere Mesa's llvmpipe is installed.
+add_executable(render_tests
+  camera_test.cpp
+  skeleton_geometry_test.cpp
+  weight_colors_test.cpp
+  image_test.cpp
+  offscreen_render_test.cpp
+)
+target_link_libraries(render_tests PRIVATE marionette_render GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+
+# `marionette render` end to end: runs the real binary.
+add_test(NAME render_cli_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env MARIONETTE=$<TARGET_FILE:marionette> COURSE=${MARIONETTE_COURSE_DATA}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh)

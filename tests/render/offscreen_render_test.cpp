@@ -1,0 +1,282 @@
+// Offscreen renders checked pixel by pixel, with tolerance, on EGL's surfaceless platform.
+#include <gtest/gtest.h>
+
+#include "core/io/model_loader.hpp"
+#include "core/posed_character.hpp"
+#include "render/floor_grid.hpp"
+#include "render/offscreen_context.hpp"
+#include "render/renderer.hpp"
+#include "render/skeleton_geometry.hpp"
+#include "render/weight_colors.hpp"
+#include "test_scene.hpp"
+
+namespace marionette::render {
+namespace {
+
+constexpr int kSize = 200;
+
+class OffscreenRender : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        context_ = new OffscreenContext();
+        renderer_ = new Renderer();
+    }
+    static void TearDownTestSuite() {
+        delete renderer_;
+        delete context_;
+    }
+
+    // A picture of `posed` with `options`, from the front camera; no multisampling, so
+    // edges are exact.
+    Image render(PosedCharacter& posed, const ViewOptions& options, const OrbitCamera& camera = test::frontCamera()) {
+        OffscreenFramebuffer fb(kSize, kSize, 1);
+        renderer_->draw(posed, camera, options, {0, 0, kSize, kSize});
+        return fb.read();
+    }
+    static ViewOptions bare() {
+        ViewOptions o;
+        o.showFloor = false;
+        o.backgroundTop = o.backgroundBottom = Vec3(0, 0, 0);  // plain black: anything drawn shows
+        return o;
+    }
+    static bool isBackground(const Vec3& c) { return c.maxCoeff() < 0.02f; }
+
+    static OffscreenContext* context_;
+    static Renderer* renderer_;
+};
+OffscreenContext* OffscreenRender::context_ = nullptr;
+Renderer* OffscreenRender::renderer_ = nullptr;
+
+TEST_F(OffscreenRender, TheContextIsCoreProfileOnTheSurfacelessPlatform) {
+    EXPECT_NE(renderer_->glDescription().find("OpenGL"), std::string::npos) << renderer_->glDescription();
+}
+
+TEST_F(OffscreenRender, MeshCoversWhereItProjects) {
+    PosedCharacter bar(test::barCharacter());
+    const Image image = render(bar, bare());
+    const OrbitCamera camera = test::frontCamera();
+    // Inside the bar's outline (a little in from its edges): lit mesh.
+    for (float x : {0.1f, 0.5f, 1.0f, 1.5f, 1.9f})
+        for (float y : {-0.15f, 0.0f, 0.15f})
+            EXPECT_FALSE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(x, y, 0.2f)))))
+                << x << ", " << y;
+    // Outside it: background.
+    for (const Vec3& p : {Vec3(1, 0.35f, 0), Vec3(1, -0.35f, 0), Vec3(-0.2f, 0, 0), Vec3(2.2f, 0, 0)})
+        EXPECT_TRUE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, p)))) << p.transpose();
+    // The image corners are background too.
+    EXPECT_TRUE(isBackground(image.color(0, 0)));
+    EXPECT_TRUE(isBackground(image.color(kSize - 1, kSize - 1)));
+}
+
+TEST_F(OffscreenRender, BackgroundIsAVerticalGradient) {
+    PosedCharacter bar(test::barCharacter());
+    ViewOptions o = bare();
+    o.showMesh = false;
+    o.backgroundTop = Vec3(0, 0, 1);
+    o.backgroundBottom = Vec3(1, 0, 0);
+    const Image image = render(bar, o);
+    EXPECT_GT(image.color(5, 2).z(), 0.95f);
+    EXPECT_GT(image.color(5, kSize - 3).x(), 0.95f);
+    EXPECT_NEAR(image.color(5, kSize / 2).x(), 0.5f, 0.05f);
+}
+
+TEST_F(OffscreenRender, PosedLimbMovesWhereThePoseSays) {
+    PosedCharacter bar(test::barCharacter());
+    const OrbitCamera camera = test::frontCamera();
+    const Vec3 tipRest(1.75f, 0, 0.2f), tipRaised(1.0f, 0.75f, 0.2f);
+    const Image rest = render(bar, bare());
+    EXPECT_FALSE(isBackground(test::colorAt(rest, test::project(camera, kSize, kSize, tipRest))));
+    EXPECT_TRUE(isBackground(test::colorAt(rest, test::project(camera, kSize, kSize, tipRaised))));
+
+    bar.setJointTransform(1, 0, 0, 1.5707963f);  // the tip turns 90 degrees about z: it points up
+    const Image raised = render(bar, bare());
+    EXPECT_TRUE(isBackground(test::colorAt(raised, test::project(camera, kSize, kSize, tipRest))));
+    EXPECT_FALSE(isBackground(test::colorAt(raised, test::project(camera, kSize, kSize, tipRaised))));
+    // The root half did not move.
+    EXPECT_FALSE(isBackground(test::colorAt(raised, test::project(camera, kSize, kSize, Vec3(0.4f, 0, 0.2f)))));
+}
+
+TEST_F(OffscreenRender, SkeletonViewDrawsBoxesAndSpheres) {
+    PosedCharacter bar(test::barCharacter());
+    ViewOptions o = bare();
+    o.showMesh = false;
+    o.showSkeleton = true;
+    o.jointRadius = 0.15f;   // larger than the box, so a sphere shows round its joint
+    o.boneHalfWidth = 0.05f;
+    const OrbitCamera camera = test::frontCamera();
+    const Image image = render(bar, o);
+    // The bone's box from the root to the tip: light gray (no channel dominates).
+    const Vec3 bone = test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0, 0.05f)));
+    EXPECT_FALSE(isBackground(bone));
+    EXPECT_LT(bone.maxCoeff() - bone.minCoeff(), 0.15f) << bone.transpose();
+    // Beside the box but within the sphere's radius, at both joints: the spheres, blue-ish.
+    for (const Vec3& joint : {Vec3(0, 0, 0), Vec3(1, 0, 0)}) {
+        const Vec3 sphere = test::colorAt(image, test::project(camera, kSize, kSize, joint + Vec3(0, 0.1f, 0.1f)));
+        EXPECT_FALSE(isBackground(sphere)) << joint.transpose();
+        EXPECT_GT(sphere.z(), sphere.x() + 0.1f) << sphere.transpose();
+    }
+    // Off the bone, away from both joints: nothing.
+    EXPECT_TRUE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0.12f, 0)))));
+    // The box is only as wide as asked: 0.05 from the axis is in, 0.08 is out.
+    EXPECT_FALSE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0.04f, 0.05f)))));
+    EXPECT_TRUE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0.08f, 0.05f)))));
+
+    // A selected joint and its bones are highlighted (orange: red over blue).
+    o.selectedJoints = {0};
+    const Image selected = render(bar, o);
+    const Vec3 highlighted = test::colorAt(selected, test::project(camera, kSize, kSize, Vec3(0.5f, 0, 0.05f)));
+    EXPECT_GT(highlighted.x(), highlighted.z() + 0.3f) << highlighted.transpose();
+}
+
+TEST_F(OffscreenRender, SkeletonSkipsZeroLengthBones) {
+    // A joint on top of its parent (the course models have four) draws no box and no NaNs.
+    auto c = std::make_shared<Character>();
+    std::vector<Joint> joints(3);
+    joints[1].parent = 0;
+    joints[2].parent = 1;
+    joints[2].restTranslation = Vec3(1, 0, 0);
+    c->skeleton = Skeleton::fromJoints(joints);
+    PosedCharacter posed(c);
+    ViewOptions o = bare();
+    o.showSkeleton = true;
+    const Image image = render(posed, o);
+    const Vec3 bone = test::colorAt(image, test::project(test::frontCamera(), kSize, kSize, Vec3(0.5f, 0, 0.02f)));
+    EXPECT_FALSE(isBackground(bone));
+}
+
+TEST_F(OffscreenRender, AxesShowWhenEnabled) {
+    PosedCharacter bar(test::barCharacter());
+    ViewOptions o = bare();
+    o.showMesh = false;
+    OrbitCamera camera = test::frontCamera();
+    camera.yaw = 0.5f;
+    camera.pitch = 0.5f;  // so the z axis does not point at the eye
+    const Image without = render(bar, o, camera);
+    o.showAxes = true;
+    const Image with = render(bar, o, camera);
+    // The axes are 0.6 scene radii long (the bar's radius is about 1.02): look near 0.3 along
+    // each, in a small neighbourhood (the bars are thin), for its own color.
+    auto dominates = [&](const Vec3& p, int channel) {
+        const Eigen::Vector2f at = test::project(camera, kSize, kSize, p);
+        for (int dy = -2; dy <= 2; ++dy)
+            for (int dx = -2; dx <= 2; ++dx) {
+                const Vec3 c = test::colorAt(with, at + Eigen::Vector2f(float(dx), float(dy)));
+                Vec3 others = c;
+                others[channel] = 0;
+                if (c[channel] > others.maxCoeff() + 0.2f) return true;
+            }
+        return false;
+    };
+    EXPECT_TRUE(dominates(Vec3(0.3f, 0, 0), 0));
+    EXPECT_TRUE(dominates(Vec3(0, 0.3f, 0), 1));
+    EXPECT_TRUE(dominates(Vec3(0, 0, 0.3f), 2));
+    EXPECT_TRUE(isBackground(test::colorAt(without, test::project(camera, kSize, kSize, Vec3(0.3f, 0, 0)))));
+}
+
+TEST_F(OffscreenRender, FloorShowsWhenEnabled) {
+    PosedCharacter bar(test::barCharacter());
+    ViewOptions o = bare();
+    o.showMesh = false;
+    OrbitCamera camera = test::frontCamera();
+    camera.pitch = 0.6f;  // look down on the floor
+    const Image without = render(bar, o, camera);
+    o.showFloor = true;
+    const Image with = render(bar, o, camera);
+    // Along a line of the grid, near the middle, the floor lights pixels the bare render left black.
+    const GridLayout grid = gridLayoutFor({Vec3(0, -0.2f, -0.2f), Vec3(2, 0.2f, 0.2f)});
+    int lit = 0, checked = 0;
+    for (int i = -2; i <= 2; ++i) {
+        const Vec3 onLine = grid.center + Vec3(float(i) * 0.5f * grid.spacing, 0, 0);
+        const Eigen::Vector2f p = test::project(camera, kSize, kSize, onLine);
+        float brightest = 0;
+        for (int dy = -1; dy <= 1; ++dy)  // the line is one pixel wide: look at its neighbourhood
+            brightest = std::max(brightest, test::colorAt(with, p + Eigen::Vector2f(0, float(dy))).maxCoeff());
+        ++checked;
+        if (brightest > 0.15f) ++lit;
+        EXPECT_TRUE(isBackground(test::colorAt(without, p)));
+    }
+    EXPECT_EQ(lit, checked);
+}
+
+TEST_F(OffscreenRender, ColorModesPaintTheWeights) {
+    PosedCharacter bar(test::barCharacter());
+    const OrbitCamera camera = test::frontCamera();
+    const Vec3 rootSide(0.4f, 0, 0.2f), tipSide(1.6f, 0, 0.2f);
+    auto at = [&](const Image& image, const Vec3& p) { return test::colorAt(image, test::project(camera, kSize, kSize, p)); };
+    // Lit colors keep their hue: compare channel ratios with the joint's own color.
+    auto sameHue = [](const Vec3& seen, const Vec3& expected) {
+        return (seen / seen.maxCoeff() - expected / expected.maxCoeff()).cwiseAbs().maxCoeff() < 0.25f;
+    };
+
+    ViewOptions o = bare();
+    o.colorMode = ColorMode::JointHues;
+    const Image hues = render(bar, o);
+    EXPECT_TRUE(sameHue(at(hues, rootSide), jointColor(0, 2))) << at(hues, rootSide).transpose();
+    EXPECT_TRUE(sameHue(at(hues, tipSide), jointColor(1, 2))) << at(hues, tipSide).transpose();
+
+    o.colorMode = ColorMode::WeightHeat;
+    o.heatJoint = 1;
+    const Image heat = render(bar, o);
+    EXPECT_TRUE(sameHue(at(heat, tipSide), heatColor(1))) << at(heat, tipSide).transpose();
+    EXPECT_TRUE(sameHue(at(heat, rootSide), heatColor(0))) << at(heat, rootSide).transpose();
+
+    o.colorMode = ColorMode::InfluenceCount;
+    const Image count = render(bar, o);
+    EXPECT_TRUE(sameHue(at(count, Vec3(1.0f, 0, 0.2f)), influenceCountColor(2, 2)));
+    EXPECT_TRUE(sameHue(at(count, rootSide), influenceCountColor(1, 2)));
+
+    o.colorMode = ColorMode::Plain;
+    const Image plain = render(bar, o);
+    EXPECT_TRUE(sameHue(at(plain, tipSide), o.meshColor));
+}
+
+TEST_F(OffscreenRender, GpuSkinningAgreesWithTheCpu) {
+    const CharacterPtr model = loadCharacter(ModelSource::fromArgument(std::string(MARIONETTE_COURSE_DATA) + "/Model1"));
+    PosedCharacter posed(model);
+    for (int j = 0; j < model->skeleton.size(); ++j)
+        posed.setJointTransform(j, 0.3f * std::sin(1.7f * j), 0.4f * std::cos(0.9f * j), 0.5f * std::sin(2.3f * j + 1));
+    for (SkinningMethod method : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+        posed.setSkinningMethod(method);
+        const std::vector<Vec3> cpu = posed.positions();
+        const std::vector<Vec3> gpu = renderer_->gpuSkinnedPositions(posed, method);
+        ASSERT_EQ(cpu.size(), gpu.size());
+        float worst = 0;
+        for (std::size_t v = 0; v < cpu.size(); ++v) worst = std::max(worst, (cpu[v] - gpu[v]).norm());
+        EXPECT_LT(worst, 1e-4f) << skinningMethodName(method);
+        // And the pose really moved the mesh (the comparison is not between two bind poses).
+        float moved = 0;
+        for (std::size_t v = 0; v < cpu.size(); ++v) moved = std::max(moved, (cpu[v] - model->mesh.positions[v]).norm());
+        EXPECT_GT(moved, 0.05f);
+    }
+}
+
+TEST_F(OffscreenRender, GpuSkinnedPictureMatchesTheCpuOne) {
+    PosedCharacter bar(test::barCharacter());
+    bar.setJointTransform(1, 0, 0, 0.8f);
+    ViewOptions o = bare();
+    const Image cpu = render(bar, o);
+    o.skinningDevice = SkinningDevice::Gpu;
+    const Image gpu = render(bar, o);
+    int differing = 0;
+    for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) differing += test::difference(cpu.color(x, y), gpu.color(x, y)) > 0.1f;
+    EXPECT_LT(differing, kSize * kSize / 500);  // at most a few edge pixels
+}
+
+TEST_F(OffscreenRender, ViewportSplitsDrawSideBySide) {
+    PosedCharacter bar(test::barCharacter());
+    OffscreenFramebuffer fb(kSize, kSize, 1);
+    ViewOptions left = bare(), right = bare();
+    right.backgroundTop = right.backgroundBottom = Vec3(0, 1, 0);
+    OrbitCamera camera = test::frontCamera();
+    renderer_->draw(bar, camera, left, {0, 0, kSize / 2, kSize});
+    renderer_->draw(bar, camera, right, {kSize / 2, 0, kSize / 2, kSize});
+    const Image image = fb.read();
+    EXPECT_TRUE(isBackground(image.color(2, 2)));                  // the left half keeps its own background
+    EXPECT_GT(image.color(kSize - 3, 2).y(), 0.95f);               // the right half has green
+    EXPECT_FALSE(isBackground(image.color(kSize / 4, kSize / 2)));  // both halves show the bar at their centers
+    EXPECT_FALSE(isBackground(image.color(3 * kSize / 4, kSize / 2)));
+}
+
+}  // namespace
+}  // namespace marionette::render

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# `marionette render` end to end: real binary, real course model, no display (EGL surfaceless).
+set -u
+M=${MARIONETTE:?}
+C=${COURSE:?}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+unset DISPLAY WAYLAND_DISPLAY  # prove that no display is needed
+fails=0
+pass=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+expect_fail() {
+  local name=$1 re=$2; shift 2
+  if "$@" >"$tmp/out" 2>"$tmp/err"; then bad "$name: exit 0"; return; fi
+  grep -Eq -- "$re" "$tmp/err" && ok || { bad "$name: stderr did not match '$re':"; cat "$tmp/err"; }
+}
+
+# Width and height of a PNG, from its IHDR chunk.
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $3*256+$4 "x" $7*256+$8}'; }
+
+"$M" render --help | grep -q -- "--skeleton" && ok || bad "render --help"
+
+"$M" render "$C/Model1" -o "$tmp/mesh.png" --size 320x240 && ok || bad "render Model1"
+[ "$(png_size "$tmp/mesh.png")" = "320x240" ] && ok || bad "size: got $(png_size "$tmp/mesh.png")"
+
+"$M" render "$C/Model1" --skeleton --axes --no-floor -o "$tmp/skel.png" --size 64x64 && ok || bad "render --skeleton"
+cmp -s "$tmp/mesh.png" "$tmp/skel.png" && bad "skeleton view equals mesh view" || ok
+
+# A pose changes the picture.
+printf '0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n1.2 0 0\n' >"$tmp/bend.pose"
+"$M" render "$C/Model1" --size 64x64 -o "$tmp/rest.png" && ok || bad "render rest"
+"$M" render "$C/Model1" --size 64x64 --pose "$tmp/bend.pose" -o "$tmp/bent.png" && ok || bad "render --pose"
+cmp -s "$tmp/rest.png" "$tmp/bent.png" && bad "the pose did not change the picture" || ok
+
+# JPEG by extension; a legend widens the picture; the split view.
+"$M" render "$C/Model1" --size 64x64 -o "$tmp/m.jpg" && ok || bad "render jpg"
+[ "$(od -An -tx1 -N2 "$tmp/m.jpg" | tr -d ' ')" = "ffd8" ] && ok || bad "jpg is not a JPEG"
+"$M" render "$C/Model1" --size 200x200 --colors heat --joint 5 -o "$tmp/heat.png" && ok || bad "render heat"
+w=$(png_size "$tmp/heat.png"); [ "${w%x*}" -gt 200 ] && [ "${w#*x}" = 200 ] && ok || bad "legend beside: got $w"
+"$M" render "$C/Model1" --size 200x200 --colors joints --no-legend -o "$tmp/nolegend.png" && ok || bad "--no-legend"
+[ "$(png_size "$tmp/nolegend.png")" = "200x200" ] && ok || bad "--no-legend size"
+"$M" render "$C/Model1" --size 128x64 --compare --gpu --smooth -o "$tmp/split.png" && ok || bad "--compare --gpu --smooth"
+"$M" render "$C/Model1" --size 64x64 --camera 90,30,3 --method dqs -o "$tmp/cam.png" && ok || bad "--camera --method"
+
+# Bad input: a message and exit 1, no output file.
+expect_fail "bad size" "WIDTHxHEIGHT" "$M" render "$C/Model1" --size 12 -o "$tmp/x.png"
+expect_fail "zero size" "WIDTHxHEIGHT" "$M" render "$C/Model1" --size 0x10 -o "$tmp/x.png"
+expect_fail "bad extension" "\.png, \.jpg or \.jpeg" "$M" render "$C/Model1" -o "$tmp/x.bmp"
+expect_fail "bad colors" "plain, joints, heat" "$M" render "$C/Model1" --colors rainbow -o "$tmp/x.png"
+expect_fail "bad method" "lbs or dqs" "$M" render "$C/Model1" --method xyz -o "$tmp/x.png"
+expect_fail "bad joint" "no joint 'elbow'" "$M" render "$C/Model1" --colors heat --joint elbow -o "$tmp/x.png"
+expect_fail "bad camera" "YAW,PITCH" "$M" render "$C/Model1" --camera 10,abc -o "$tmp/x.png"
+printf '0 0 0\n0 zero 0\n' >"$tmp/broken.pose"
+expect_fail "bad pose" "broken.pose:2:" "$M" render "$C/Model1" --pose "$tmp/broken.pose" -o "$tmp/x.png"
+expect_fail "missing model" "nothere" "$M" render "$tmp/nothere" -o "$tmp/x.png"
+expect_fail "unwritable" "x.png" "$M" render "$C/Model1" --size 8x8 -o "$tmp/no/such/dir/x.png"
+[ -e "$tmp/x.png" ] && bad "a failed render left x.png" || ok
+ls "$tmp" | grep -q '\.tmp\.' && bad "temporary files left behind" || ok
+
+echo "render cli: $pass passed, $fails failed"
+[ "$fails" -eq 0 ]
