@@ -3,6 +3,7 @@ add_library(marionette_cli_commands STATIC
   model_options.cpp
   info_command.cpp
   pose_command.cpp
+  bench_command.cpp
   weights_command.cpp
 )
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11)

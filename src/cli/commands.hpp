@@ -8,6 +8,7 @@ namespace marionette::cli {
 
 void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 
 #ifdef MARIONETTE_HAVE_RENDER

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(0, 1);
     marionette::cli::addInfoCommand(app);
     marionette::cli::addPoseCommand(app);
+    marionette::cli::addBenchCommand(app);
     marionette::cli::addWeightsCommand(app);
 #ifdef MARIONETTE_HAVE_RENDER
     marionette::cli::addRenderCommand(app);

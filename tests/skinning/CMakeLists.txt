@@ -12,3 +12,8 @@ target_link_libraries(skinning_tests PRIVATE marionette_core GTest::gtest_main)
 target_include_directories(skinning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
 target_compile_definitions(skinning_tests PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
 gtest_discover_tests(skinning_tests DISCOVERY_TIMEOUT 60)
+
+# `marionette bench`, end to end.
+add_test(NAME bench_cli_end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env MARIONETTE=$<TARGET_FILE:marionette> COURSE=${MARIONETTE_COURSE_DATA}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh)

@@ -1,0 +1,178 @@
+// `marionette bench skin ...` and `marionette bench load MODEL`: timings of the skinning
+// kernels (against a plain scalar loop on the same data, in the same run) and of loading
+// a character. Numbers are medians over repeated runs; the best run is reported too.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "core/io/model_loader.hpp"
+#include "core/pose.hpp"
+#include "core/skinning/fast_skinning.hpp"
+#include "core/skinning/random_rig.hpp"
+#include "core/skinning/scalar_skinning.hpp"
+
+namespace marionette::cli {
+
+namespace {
+
+struct SkinArgs {
+    int vertices = 13336;
+    int influences = 4;
+    int joints = 18;
+    int threads = 1;
+    bool positionsOnly = false;
+    std::string method = "lbs";
+    std::string simd = "best";
+    std::string model;
+    double minTime = 0.5;
+    unsigned seed = 1;
+    bool json = false;
+};
+
+struct LoadArgs {
+    std::string model;
+    int repeat = 30;
+    bool json = false;
+};
+
+// Times f over and over for about `minTime` seconds (at least 5 runs, after one warm-up)
+// and returns the median and best seconds per run.
+template <class F>
+std::pair<double, double> timeRuns(double minTime, F&& f) {
+    using Clock = std::chrono::steady_clock;
+    f();
+    std::vector<double> runs;
+    const auto start = Clock::now();
+    while (runs.size() < 5 || std::chrono::duration<double>(Clock::now() - start).count() < minTime) {
+        const auto t0 = Clock::now();
+        f();
+        runs.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    }
+    std::sort(runs.begin(), runs.end());
+    return {runs[runs.size() / 2], runs.front()};
+}
+
+SimdLevel parseSimd(const std::string& name) {
+    for (SimdLevel l : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512})
+        if (name == simdLevelName(l)) {
+            if (!simdLevelSupported(l)) throw std::invalid_argument("--simd " + name + ": this CPU does not have it");
+            return l;
+        }
+    return bestSimdLevel();
+}
+
+// A real character under a fixed pseudo-random pose (every joint turned up to 0.8 rad).
+RandomRig characterRig(const std::string& model, unsigned seed, int& jointCount, std::string& name) {
+    const CharacterPtr c = loadCharacter(ModelSource::fromArgument(model));
+    RandomRig rig;
+    rig.positions = c->mesh.positions;
+    vertexNormals(c->mesh.positions, c->mesh.triangles, rig.normals);
+    rig.weights = c->weights;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> angle(-0.8f, 0.8f);
+    Pose pose = Pose::identity(c->skeleton.size());
+    for (int j = 0; j < pose.size(); ++j) pose.setEuler(j, Vec3(angle(rng), angle(rng), angle(rng)));
+    AffineList world;
+    forwardKinematics(c->skeleton, pose, world);
+    skinningTransforms(world, c->skeleton.inverseBinds(), rig.skinTransforms);
+    jointCount = c->skeleton.size();
+    name = c->name;
+    return rig;
+}
+
+void runSkin(const SkinArgs& a) {
+    SkinningMethod method;
+    if (!parseSkinningMethod(a.method, method)) throw std::invalid_argument("--method: expected lbs or dqs, got " + a.method);
+    const SimdLevel simd = parseSimd(a.simd);
+    int joints = a.joints;
+    std::string what = "random";
+    const RandomRig rig = a.model.empty() ? makeRandomRig(a.vertices, a.influences, a.joints, a.seed)
+                                          : characterRig(a.model, a.seed, joints, what);
+    const int vertices = rig.weights.vertexCount();
+    const double meanInfluences = vertices ? double(rig.weights.joints.size()) / vertices : 0.0;
+    const int maxInfluences = rig.weights.maxInfluences();
+    const bool normals = !a.positionsOnly;
+
+    const PackedSkin packed(rig.positions, normals ? rig.normals : std::vector<Vec3>{}, rig.weights);
+    ThreadPool pool(a.threads);
+    SkinOptions opt;
+    opt.pool = &pool;
+    opt.simd = simd;
+    std::vector<Vec3> pos, nor;
+    const auto [fastMedian, fastBest] = timeRuns(a.minTime, [&] {
+        skin(packed, method, rig.skinTransforms, pos, normals ? &nor : nullptr, opt);
+    });
+    const auto [baseMedian, baseBest] = timeRuns(a.minTime, [&] {
+        skinLinearBlendScalar(rig.positions, rig.normals, rig.weights, rig.skinTransforms, pos, normals ? &nor : nullptr);
+    });
+    const double ns = 1e9 / std::max(vertices, 1);
+    std::printf("bench skin: %s, %s, %s: %d vertices, %.2f influences (max %d), %d joints, %d thread%s, %s\n",
+                what.c_str(), skinningMethodName(method), normals ? "positions+normals" : "positions only", vertices,
+                meanInfluences, maxInfluences, joints, a.threads, a.threads == 1 ? "" : "s", simdLevelName(simd));
+    std::printf("  %-9s %8.3f ns/vertex median, %8.3f best\n", skinningMethodName(method), fastMedian * ns, fastBest * ns);
+    std::printf("  %-9s %8.3f ns/vertex median, %8.3f best (plain scalar LBS loop, 1 thread)\n", "baseline",
+                baseMedian * ns, baseBest * ns);
+    std::printf("  ratio     %8.3fx the baseline's time\n", fastMedian / baseMedian);
+    if (a.json)
+        std::printf(
+            "{\"method\":\"%s\",\"ns_per_vertex\":%.4f,\"best_ns_per_vertex\":%.4f,\"baseline_ns_per_vertex\":%.4f,"
+            "\"baseline_best_ns_per_vertex\":%.4f,\"ratio\":%.4f,\"vertices\":%d,\"influences\":%d,"
+            "\"mean_influences\":%.3f,\"joints\":%d,\"threads\":%d,\"normals\":%s,\"simd\":\"%s\",\"model\":\"%s\"}\n",
+            skinningMethodName(method), fastMedian * ns, fastBest * ns, baseMedian * ns, baseBest * ns,
+            fastMedian / baseMedian, vertices, maxInfluences, meanInfluences, joints, a.threads,
+            normals ? "true" : "false", simdLevelName(simd), a.model.empty() ? "" : what.c_str());
+}
+
+void runLoad(const LoadArgs& a) {
+    const ModelSource src = ModelSource::fromArgument(a.model);
+    CharacterPtr c = loadCharacter(src);  // also the warm-up: the files are in the page cache afterwards
+    std::vector<double> runs;
+    for (int i = 0; i < a.repeat; ++i) {
+        const auto t0 = std::chrono::steady_clock::now();
+        c = loadCharacter(src);
+        runs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::sort(runs.begin(), runs.end());
+    std::printf("bench load: %s (%d joints, %d vertices, %d triangles): %.3f ms median, %.3f best, %d runs\n",
+                src.describe().c_str(), c->skeleton.size(), c->mesh.vertexCount(), c->mesh.triangleCount(),
+                runs[runs.size() / 2], runs.front(), a.repeat);
+    if (a.json)
+        std::printf("{\"model\":\"%s\",\"ms\":%.4f,\"best_ms\":%.4f,\"runs\":%d}\n", c->name.c_str(), runs[runs.size() / 2],
+                    runs.front(), a.repeat);
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app) {
+    auto* bench = app.add_subcommand("bench", "Time the skinning kernels and the loaders");
+    bench->require_subcommand(1);
+
+    auto* skinCmd = bench->add_subcommand("skin", "Time a skinning kernel against the plain scalar LBS loop");
+    auto s = std::make_shared<SkinArgs>();
+    skinCmd->add_option("--vertices,-n", s->vertices, "Random mesh size")->check(CLI::Range(1, 100000000))->capture_default_str();
+    skinCmd->add_option("--influences,-k", s->influences, "Joints per vertex (random data)")->check(CLI::Range(1, 1024))->capture_default_str();
+    skinCmd->add_option("--joints,-j", s->joints, "Joints in the random rig")->check(CLI::Range(1, 1000000))->capture_default_str();
+    skinCmd->add_option("--threads,-t", s->threads, "Threads for the fast kernel")->check(CLI::Range(1, 1024))->capture_default_str();
+    skinCmd->add_flag("--positions-only", s->positionsOnly, "Skin positions only (default: positions and normals)");
+    skinCmd->add_option("--method,-m", s->method, "lbs or dqs")->check(CLI::IsMember({"lbs", "dqs"}))->capture_default_str();
+    skinCmd->add_option("--simd", s->simd, "Instruction set: sse2, avx2, avx512 or best")
+        ->check(CLI::IsMember({"best", "sse2", "avx2", "avx512"}))->capture_default_str();
+    skinCmd->add_option("--model", s->model, "A real character (prefix or built-in name) instead of random data");
+    skinCmd->add_option("--min-time", s->minTime, "Seconds to repeat each measurement")->check(CLI::Range(0.0, 600.0))->capture_default_str();
+    skinCmd->add_option("--seed", s->seed, "Random data seed")->capture_default_str();
+    skinCmd->add_flag("--json", s->json, "End with one JSON line");
+    skinCmd->final_callback([s] { runSkin(*s); });
+
+    auto* loadCmd = bench->add_subcommand("load", "Time loading a character (.skel + .obj + .attach)");
+    auto l = std::make_shared<LoadArgs>();
+    loadCmd->add_option("MODEL", l->model, "Character: a prefix P (P.skel, P.obj, P.attach) or a built-in name")->required();
+    loadCmd->add_option("--repeat", l->repeat, "Timed loads")->check(CLI::Range(1, 100000))->capture_default_str();
+    loadCmd->add_flag("--json", l->json, "End with one JSON line");
+    loadCmd->final_callback([l] { runLoad(*l); });
+}
+
+}  // namespace marionette::cli
