@@ -7,6 +7,7 @@ add_executable(skinning_tests
   packed_skin_test.cpp
   thread_pool_test.cpp
   posed_character_skinning_test.cpp
+  reader_fast_path_test.cpp
 )
 target_link_libraries(skinning_tests PRIVATE marionette_core GTest::gtest_main)
 target_include_directories(skinning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../core)

@@ -54,15 +54,25 @@ bool TextScanner::nextLine() {
     return true;
 }
 
+namespace {
+
+// ' ', '\t', '\v', '\f', '\r' (a line holds no '\n'), in two comparisons: the split
+// loop runs once per byte of every file.
+bool isFieldSeparator(char c) {
+    return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');
+}
+
+}  // namespace
+
 const std::vector<std::string_view>& TextScanner::fields() {
     if (split_) return fields_;
     fields_.clear();
     std::size_t i = 0;
     const std::string_view l = current_;
     while (i < l.size()) {
-        while (i < l.size() && (l[i] == ' ' || l[i] == '\t' || l[i] == '\f' || l[i] == '\v' || l[i] == '\r')) ++i;
+        while (i < l.size() && isFieldSeparator(l[i])) ++i;
         const std::size_t start = i;
-        while (i < l.size() && !(l[i] == ' ' || l[i] == '\t' || l[i] == '\f' || l[i] == '\v' || l[i] == '\r')) ++i;
+        while (i < l.size() && !isFieldSeparator(l[i])) ++i;
         if (i > start) fields_.push_back(l.substr(start, i - start));
     }
     split_ = true;
@@ -109,9 +119,39 @@ bool underflows(std::string_view digits) {
     return place + exponent < 0;
 }
 
+// The common case, [-]digits[.digits] with at most 15 digits, without from_chars: the
+// digits make an integer m < 2^53 and m / 10^k (k <= 15) is one correctly rounded division
+// of two exact doubles, so the result is the same double from_chars would give (Clinger's
+// fast path). False for anything else, which takes the general path.
+bool parseSimpleDecimal(std::string_view f, double& out) {
+    static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+    std::size_t i = 0;
+    const bool negative = !f.empty() && f[0] == '-';
+    if (negative) ++i;
+    std::uint64_t mantissa = 0;
+    int digits = 0, fraction = -1;  // fraction: digits after the point, -1 before it
+    for (; i < f.size(); ++i) {
+        const char c = f[i];
+        if (c >= '0' && c <= '9') {
+            mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
+            if (++digits > 15) return false;
+            if (fraction >= 0) ++fraction;
+        } else if (c == '.' && fraction < 0) {
+            fraction = 0;
+        } else {
+            return false;
+        }
+    }
+    if (digits == 0) return false;
+    const double value = static_cast<double>(mantissa) / kPow10[fraction > 0 ? fraction : 0];
+    out = negative ? -value : value;
+    return true;
+}
+
 }  // namespace
 
 float TextScanner::parseFloat(std::string_view f, const char* what) const {
+    if (double simple; parseSimpleDecimal(f, simple)) return static_cast<float>(simple);
     const std::string_view digits = withoutPlus(f);
     double value = 0.0;
     const auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);

@@ -1,0 +1,54 @@
+// The readers' fast decimal path (text_scanner.cpp, made for the 10 ms Model1 load) gives
+// exactly what std::from_chars gives, on the shapes of number the course files hold and on
+// the edges of the path (15 digits, signs, a bare point), and leaves everything else to it.
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <random>
+#include <string>
+
+#include "core/io/text_scanner.hpp"
+
+using namespace marionette;
+
+namespace {
+
+float viaFromChars(const std::string& s) {
+    double d = 0.0;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), d);
+    EXPECT_EQ(r.ptr, s.data() + s.size()) << s;
+    return static_cast<float>(d);
+}
+
+void expectSameAsFromChars(const TextScanner& in, const std::string& s) {
+    const float got = in.parseFloat(s, "value"), want = viaFromChars(s);
+    ASSERT_EQ(std::signbit(got), std::signbit(want)) << s;
+    ASSERT_EQ(got, want) << s;
+}
+
+}  // namespace
+
+TEST(ReaderFastPath, MatchesFromCharsBitForBit) {
+    const TextScanner in("", "test");
+    std::mt19937_64 rng(11);
+    for (int i = 0; i < 200000; ++i) {
+        const int intDigits = static_cast<int>(rng() % 8), fracDigits = static_cast<int>(rng() % 10);
+        std::string s = (rng() % 3 == 0) ? "-" : "";
+        for (int k = 0; k < intDigits; ++k) s += static_cast<char>('0' + rng() % 10);
+        if (intDigits == 0) s += '0';
+        if (fracDigits > 0) {
+            s += '.';
+            for (int k = 0; k < fracDigits; ++k) s += static_cast<char>('0' + rng() % 10);
+        }
+        expectSameAsFromChars(in, s);
+    }
+    for (const char* s : {"0", "-0", "0.0602", "0.9398", "1", "-0.000001", "123456789012345", "0.123456789012345",
+                          "-99999.9999999999", "1234567890123456", "0.1234567890123456", "3.4028234e38", "1e-7"})
+        expectSameAsFromChars(in, s);
+}
+
+TEST(ReaderFastPath, LeavesErrorsToTheGeneralPath) {
+    const TextScanner in("", "test.attach");
+    for (const char* bad : {"-", ".", "1.2.3", "0x10", "1-", "--1", "nan", "1e40"})
+        EXPECT_THROW(in.parseFloat(bad, "weight"), InputError) << bad;
+}
