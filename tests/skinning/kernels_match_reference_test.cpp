@@ -113,11 +113,11 @@ TEST(KernelsMatchReference, CourseModelsDqs) {
     for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), SkinningMethod::DualQuaternion);
 }
 
-// Joint counts on both sides of each fetch path's limit (8, 16, 32 joints) and vertex
+// Joint counts on both sides of each fetch path's limit (8, 16, 32, 128 joints) and vertex
 // counts that leave partial blocks and partial SIMD steps.
 TEST(KernelsMatchReference, RandomRigs) {
     const int shapes[][3] = {{1, 1, 1},     {5, 2, 3},     {17, 4, 8},    {333, 4, 9},  {1000, 3, 16},
-                             {1001, 8, 17}, {2050, 4, 32}, {999, 13, 33}, {4097, 6, 200}, {64, 20, 40}};
+                             {1001, 8, 17}, {2050, 4, 32}, {999, 13, 33}, {4097, 6, 200}, {64, 20, 40}, {700, 5, 100}, {300, 4, 128}, {300, 4, 129}};
     for (const auto& s : shapes) {
         const Problem pb = randomProblem(s[0], s[1], s[2]);
         expectMatches(pb, SkinningMethod::LinearBlend);

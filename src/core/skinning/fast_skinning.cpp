@@ -1,5 +1,6 @@
 #include "core/skinning/fast_skinning.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -48,12 +49,11 @@ BlockKernel kernelFor(SimdLevel level) {
     }
 }
 
-// Rows of `rows` elements, one entry per joint, padded to a multiple of the block width
-// (the permute kernels read whole 16-entry rows).
+// One row per transform element, one entry per joint, zero-padded.
 void fillJointTable(SkinningMethod method, const AffineList& m, std::vector<float>& table, int& stride) {
     const int joints = static_cast<int>(m.size());
-    stride = (joints + kBlock - 1) / kBlock * kBlock;
-    if (stride < 2 * kBlock) stride = 2 * kBlock;  // Permute32 reads two rows' worth
+    // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
+    stride = std::max(1, (joints + 31) / 32) * 32;
     const int rows = method == SkinningMethod::LinearBlend ? kLbsRows : kDqsRows;
     table.assign(static_cast<std::size_t>(rows) * stride + kBlock, 0.0f);
     for (int j = 0; j < joints; ++j) {

@@ -7,7 +7,9 @@
 // S provides: W (lanes), V (float lanes), I (int lanes), load/loadi, set1, zero, add, sub,
 // mul, fma(a, b, c) = a*b + c, flipSignWhereNegative(w, d) = d < 0 ? -w : w,
 // invSqrtOrZero(x) = x > 0 ? 1/sqrt(x) : 0, and store3(out, n, x, y, z) which writes n
-// vertices as interleaved x y z. A fetch policy F provides get(row, idx) = row[idx[lane]].
+// vertices as interleaved x y z. A fetch policy F is made once per influence row from its
+// joint indices, F fetch(args, idx), and then gives fetch.get(row) = row[idx[lane]] for
+// each of the table's rows.
 //
 // Choices made once per call (never per vertex): the method, positions only or with
 // normals, and the fetch policy (a register permute when the joints fit, a gather
@@ -36,9 +38,9 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             V m[12];
             for (V& e : m) e = S::zero();
             for (std::size_t r = r0; r < r1; ++r) {
-                const auto j = S::loadi(a.joints + r * kBlock + s);
+                const F fetch(a, S::loadi(a.joints + r * kBlock + s));
                 const V w = S::load(a.weights + r * kBlock + s);
-                for (int e = 0; e < 12; ++e) m[e] = S::fma(w, F::get(table + e * stride, j), m[e]);
+                for (int e = 0; e < 12; ++e) m[e] = S::fma(w, fetch.get(table + e * stride), m[e]);
             }
             const float* p = a.bindPositions + b * 3 * kBlock + s;
             const V x = S::load(p), y = S::load(p + kBlock), z = S::load(p + 2 * kBlock);
@@ -89,10 +91,10 @@ void dualQuaternionBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             V pivot[4];
             for (V& e : pivot) e = S::zero();
             for (std::size_t r = r0; r < r1; ++r) {
-                const auto j = S::loadi(a.joints + r * kBlock + s);
+                const F fetch(a, S::loadi(a.joints + r * kBlock + s));
                 V w = S::load(a.weights + r * kBlock + s);
                 V d[8];
-                for (int e = 0; e < 8; ++e) d[e] = F::get(table + e * stride, j);
+                for (int e = 0; e < 8; ++e) d[e] = fetch.get(table + e * stride);
                 if (r == r0) {
                     for (int e = 0; e < 4; ++e) pivot[e] = d[e];
                 } else {

@@ -37,10 +37,14 @@ struct Avx2 {
 
 // Up to 8 joints: each element row is one register, indexed by a permute.
 struct Permute8 {
-    static __m256 get(const float* row, __m256i j) { return _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j); }
+    __m256i j;
+    Permute8(const KernelArgs&, __m256i idx) : j(idx) {}
+    __m256 get(const float* row) const { return _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j); }
 };
 struct Gather {
-    static __m256 get(const float* row, __m256i j) { return _mm256_i32gather_ps(row, j, 4); }
+    __m256i j;
+    Gather(const KernelArgs&, __m256i idx) : j(idx) {}
+    __m256 get(const float* row) const { return _mm256_i32gather_ps(row, j, 4); }
 };
 
 }  // namespace

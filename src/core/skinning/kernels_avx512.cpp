@@ -55,16 +55,42 @@ struct Avx512 {
 
 // Up to 16 joints: each element row is one register, indexed by a permute.
 struct Permute16 {
-    static __m512 get(const float* row, __m512i j) { return _mm512_permutexvar_ps(j, _mm512_loadu_ps(row)); }
+    __m512i j;
+    Permute16(const KernelArgs&, __m512i idx) : j(idx) {}
+    __m512 get(const float* row) const { return _mm512_permutexvar_ps(j, _mm512_loadu_ps(row)); }
 };
 // Up to 32 joints: a two-register permute.
 struct Permute32 {
-    static __m512 get(const float* row, __m512i j) {
+    __m512i j;
+    Permute32(const KernelArgs&, __m512i idx) : j(idx) {}
+    __m512 get(const float* row) const {
         return _mm512_permutex2var_ps(_mm512_loadu_ps(row), j, _mm512_loadu_ps(row + 16));
     }
 };
+// Up to kMaxChunks * 32 joints: one two-register permute per 32 joints (the permute reads
+// only the index's low 5 bits), each lane keeping its own chunk's value. A handful of
+// permutes is much cheaper than a gather, which takes ~25 cycles here.
+constexpr int kMaxChunks = 4;  // measured: at 7 chunks this is no faster than the gather
+struct PermuteChunks {
+    __m512i j;
+    int chunks;
+    __mmask16 inChunk[kMaxChunks];
+    PermuteChunks(const KernelArgs& a, __m512i idx) : j(idx), chunks((a.jointCount + 31) / 32) {
+        const __m512i chunk = _mm512_srli_epi32(idx, 5);
+        for (int c = 1; c < chunks; ++c) inChunk[c] = _mm512_cmpeq_epi32_mask(chunk, _mm512_set1_epi32(c));
+    }
+    __m512 get(const float* row) const {
+        __m512 v = _mm512_permutex2var_ps(_mm512_loadu_ps(row), j, _mm512_loadu_ps(row + 16));
+        for (int c = 1; c < chunks; ++c)
+            v = _mm512_mask_mov_ps(v, inChunk[c],
+                                   _mm512_permutex2var_ps(_mm512_loadu_ps(row + 32 * c), j, _mm512_loadu_ps(row + 32 * c + 16)));
+        return v;
+    }
+};
 struct Gather {
-    static __m512 get(const float* row, __m512i j) { return _mm512_i32gather_ps(j, row, 4); }
+    __m512i j;
+    Gather(const KernelArgs&, __m512i idx) : j(idx) {}
+    __m512 get(const float* row) const { return _mm512_i32gather_ps(j, row, 4); }
 };
 
 }  // namespace
@@ -74,6 +100,7 @@ namespace marionette::skinning_detail {
 void skinBlocksAvx512(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     if (a.jointCount <= 16) skinBlocksWith<Avx512, Permute16>(a, b0, b1);
     else if (a.jointCount <= 32) skinBlocksWith<Avx512, Permute32>(a, b0, b1);
+    else if (a.jointCount <= 32 * kMaxChunks) skinBlocksWith<Avx512, PermuteChunks>(a, b0, b1);
     else skinBlocksWith<Avx512, Gather>(a, b0, b1);
 }
 

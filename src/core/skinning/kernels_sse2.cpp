@@ -35,11 +35,9 @@ struct Sse2 {
 };
 
 struct LaneByLane {
-    static __m128 get(const float* row, __m128i j) {
-        alignas(16) std::int32_t idx[4];
-        _mm_store_si128(reinterpret_cast<__m128i*>(idx), j);
-        return _mm_setr_ps(row[idx[0]], row[idx[1]], row[idx[2]], row[idx[3]]);
-    }
+    alignas(16) std::int32_t idx[4];
+    LaneByLane(const KernelArgs&, __m128i j) { _mm_store_si128(reinterpret_cast<__m128i*>(idx), j); }
+    __m128 get(const float* row) const { return _mm_setr_ps(row[idx[0]], row[idx[1]], row[idx[2]], row[idx[3]]); }
 };
 
 }  // namespace
