@@ -28,11 +28,17 @@ void checkRows(const SkinWeights& w, int jointCount, int vertexCount) {
     }
 }
 
+// Rows of non-negative weights sum to 1 after normalizing. Negative weights (kept, and
+// warned about at load) may cancel: 1e8 + 1 - 1e8 has no meaningful float sum.
 void checkNormalized(const SkinWeights& w) {
     for (int v = 0; v < w.vertexCount(); ++v) {
         require(w.influenceCount(v) > 0, "every normalized row has an influence");
-        const float sum = w.rowSum(v);
-        require(std::abs(sum - 1.0f) < 1e-3f, "normalized rows sum to 1");
+        bool negative = false;
+        for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) {
+            require(std::isfinite(w.weights[i]), "normalized weights are finite");
+            negative = negative || w.weights[i] < 0.0f;
+        }
+        if (!negative) require(std::abs(w.rowSum(v) - 1.0f) < 1e-3f, "normalized rows sum to 1");
     }
 }
 

@@ -34,15 +34,15 @@ void checkTree(const Skeleton& s) {
     }
 }
 
-bool finite(const Affine& a) { return a.matrix().allFinite(); }
-
-// With the identity pose, forward kinematics must reproduce the bind transforms.
+// With the identity pose, forward kinematics must reproduce the bind transforms, which
+// the reader guarantees are finite.
 void checkBindPoseKinematics(const Skeleton& s) {
     AffineList world;
     forwardKinematics(s, Pose::identity(s.size()), world);
     require(static_cast<int>(world.size()) == s.size(), "one transform per joint");
     for (int j = 0; j < s.size(); ++j) {
-        if (!finite(s.bindWorld(j))) continue;  // huge translations can overflow; no exact answer then
+        require(s.bindWorld(j).matrix().allFinite() && s.inverseBind(j).matrix().allFinite(),
+                "bind transforms and their inverses are finite");
         const float scale = 1.0f + s.bindWorld(j).matrix().cwiseAbs().maxCoeff();
         require((world[j].matrix() - s.bindWorld(j).matrix()).cwiseAbs().maxCoeff() <= 1e-5f * scale,
                 "identity-pose kinematics equals the bind pose");

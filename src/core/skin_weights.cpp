@@ -12,9 +12,10 @@ int SkinWeights::maxInfluences() const {
 }
 
 float SkinWeights::rowSum(int v) const {
-    float s = 0.0f;
+    // In double: two weights near the float limit (3e38) must not add up to infinity.
+    double s = 0.0;
     for (auto i = offsets[v]; i < offsets[v + 1]; ++i) s += weights[i];
-    return s;
+    return static_cast<float>(s);
 }
 
 void SkinWeights::addRow(const std::vector<std::pair<std::uint32_t, float>>& row) {
@@ -43,17 +44,20 @@ NormalizeReport normalizeRows(SkinWeights& w, std::uint32_t fallbackJoint) {
     out.joints.reserve(w.joints.size());
     out.weights.reserve(w.weights.size());
     for (int v = 0; v < w.vertexCount(); ++v) {
-        const float sum = w.rowSum(v);
-        report.minSum = std::min(report.minSum, sum);
-        report.maxSum = std::max(report.maxSum, sum);
-        if (!(sum > 0.0f)) {
+        // Summed and divided in double: a float sum of weights near 3e38 overflows to
+        // infinity, and dividing by it would zero the whole row (the vertex would collapse).
+        double sum = 0.0;
+        for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) sum += w.weights[i];
+        report.minSum = std::min(report.minSum, static_cast<float>(sum));
+        report.maxSum = std::max(report.maxSum, static_cast<float>(sum));
+        if (!(sum > 0.0)) {
             if (report.zeroRows++ == 0) report.firstZeroRow = v;
             out.joints.push_back(fallbackJoint);
             out.weights.push_back(1.0f);
         } else {
             for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) {
                 out.joints.push_back(w.joints[i]);
-                out.weights.push_back(w.weights[i] / sum);
+                out.weights.push_back(static_cast<float>(w.weights[i] / sum));
             }
         }
         out.offsets.push_back(static_cast<std::uint32_t>(out.joints.size()));

@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <unistd.h>
 
@@ -196,4 +197,22 @@ TEST(Limits, ReadingAFileAndAPipeGiveTheSameText) {
     const std::string command = "cat " + dir.file("a.skel") + " > " + fifo + " &";
     ASSERT_EQ(std::system(command.c_str()), 0);
     EXPECT_EQ(readTextFile(fifo), text);
+}
+
+TEST(Limits, WeightsNearTheFloatLimitNormalize) {
+    // Found with the attach fuzz target's invariant: 3e38 + 3e38 is infinite in float, and
+    // dividing by it zeroed the row, so the vertex collapsed onto the origin.
+    SkinWeights w = parseAttach("3e38 3e38\n1e-45 0\n", "a.attach", 3, 2);
+    EXPECT_EQ(w.rowSum(0), std::numeric_limits<float>::infinity());  // in double, then rounded: too big
+    normalizeRows(w, 0);
+    EXPECT_FLOAT_EQ(w.weight(0, 1), 0.5f);
+    EXPECT_FLOAT_EQ(w.weight(0, 2), 0.5f);
+    EXPECT_FLOAT_EQ(w.weight(1, 1), 1.0f);  // a denormal alone is still all of its row
+}
+
+TEST(Limits, TranslationsThatAddUpPastAFloatAreAnError) {
+    // Each number fits a float, their sum does not: the joint would sit at infinity.
+    expectInputError([] { parseSkel("3e38 0 0 -1\n0 0 0 0\n3e38 0 0 1 far\n", "a.skel"); }, 3,
+                     "joint 2's bind position is beyond the float range");
+    EXPECT_EQ(parseSkel("3e38 0 0 -1\n-3e38 0 0 0\n3e38 0 0 1\n", "a.skel").size(), 3);  // back and forth is fine
 }

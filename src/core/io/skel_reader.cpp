@@ -35,7 +35,16 @@ Skeleton parseSkel(std::string_view text, const std::string& source) {
         lines.push_back(in.lineNumber());
     }
     if (joints.empty()) throw InputError(source, 0, "no joints (the file is empty)");
-    return Skeleton::fromJoints(std::move(joints), source, lines);
+    Skeleton skeleton = Skeleton::fromJoints(std::move(joints), source, lines);
+    // Each translation fits a float, but a chain of them can add up past 3.4e38: a joint at
+    // infinity cannot be drawn, posed or inverted, so it is an error on that joint's line.
+    for (int j : skeleton.topologicalOrder()) {
+        if (!skeleton.bindWorld(j).translation().allFinite())
+            throw InputError(source, lines[j],
+                             "joint " + std::to_string(j) +
+                                 "'s bind position is beyond the float range (its translations add up past 3.4e38)");
+    }
+    return skeleton;
 }
 
 Skeleton readSkel(const std::string& path) { return parseSkel(readTextFile(path), path); }
