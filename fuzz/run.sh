@@ -8,7 +8,8 @@
 # reads but never writes. Findings land in BUILD_DIR/fuzz-artifacts/READER/; the log of
 # each run in BUILD_DIR/fuzz-logs/READER.log. Exit status 1 when anything was found.
 #
-# Limits (a finding when exceeded): 2 GiB of memory, 10 s for one input. Inputs are cut to
+# Limits (a finding when exceeded): 2 GiB of memory, 60 s for one input (wall clock, so
+# generous: at nice 19 on a loaded machine a 40 ms input once took 12 s). Inputs are cut to
 # FUZZ_MAX_LEN bytes (8 KiB) so the course files seed the search without slowing every run;
 # the megabyte-line and huge-file limits are tested in tests/fuzz/limits_test.cpp instead.
 set -uo pipefail
@@ -18,7 +19,7 @@ build=${1:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 seconds=${2:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 shift 2
 readers=("$@")
-[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose)
+[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose character)
 course=${MARIONETTE_COURSE_DATA:-$root/../shared/data/course}
 max_len=${FUZZ_MAX_LEN:-8192}
 
@@ -30,12 +31,12 @@ for r in "${readers[@]}"; do
   mkdir -p "$corpus" "$artifacts" "$(dirname "$log")"
   seeds=("$here/corpus/$r")
   [ -d "$root/tests/fuzz/regressions/$r" ] && seeds+=("$root/tests/fuzz/regressions/$r")
-  [ -d "$course" ] && seeds+=("$course")
+  [ -d "$course" ] && [ "$r" != character ] && seeds+=("$course")  # files of one format each
   dict=()
   [ -f "$here/$r.dict" ] && dict=(-dict="$here/$r.dict")
   echo "fuzz: $r for ${seconds}s (log $log)"
   "$bin" "$corpus" "${seeds[@]}" "${dict[@]}" -max_total_time="$seconds" -max_len="$max_len" \
-    -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$artifacts" -print_final_stats=1 >"$log" 2>&1
+    -rss_limit_mb=2048 -timeout=60 -artifact_prefix="$artifacts" -print_final_stats=1 >"$log" 2>&1
   status=$?
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
   echo "fuzz: $r: exit $status, ${execs:-?} executions, corpus $(ls "$corpus" | wc -l) inputs"

@@ -1,0 +1,86 @@
+// Fuzzes a whole character the way loading one does (model_loader.cpp), then poses and
+// skins it with every skinning method. The input holds the files one after another,
+// separated by lines that are exactly "%%":   .skel %% .obj %% .attach [%% pose]
+// Whatever the readers accept together must skin to finite positions for a finite pose
+// of a finite skeleton; every joint index and vertex index the kernels touch must exist.
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "core/character.hpp"
+#include "core/io/attach_reader.hpp"
+#include "core/io/obj_reader.hpp"
+#include "core/io/pose_io.hpp"
+#include "core/io/skel_reader.hpp"
+#include "core/posed_character.hpp"
+#include "fuzz_support.hpp"
+
+using namespace marionette;
+using marionette::fuzz::require;
+
+namespace {
+
+// The input's sections; a missing one is empty.
+std::vector<std::string_view> sections(std::string_view text) {
+    std::vector<std::string_view> parts;
+    std::size_t start = 0;
+    for (std::size_t pos = 0; parts.size() < 3;) {
+        const std::size_t found = text.find("\n%%\n", pos);
+        if (found == std::string_view::npos) break;
+        parts.push_back(text.substr(start, found + 1 - start));
+        start = pos = found + 4;
+    }
+    parts.push_back(text.substr(start));
+    parts.resize(4);
+    return parts;
+}
+
+bool finiteBind(const Skeleton& s) {
+    for (int j = 0; j < s.size(); ++j)
+        if (!s.bindWorld(j).matrix().allFinite() || !s.inverseBind(j).matrix().allFinite()) return false;
+    return true;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const auto part = sections(fuzz::asText(data, size));
+    auto c = std::make_shared<Character>();
+    try {
+        c->skeleton = parseSkel(part[0], "fuzz.skel");
+        c->mesh = parseObj(part[1], "fuzz.obj");
+        c->weights = parseAttach(part[2], "fuzz.attach", c->skeleton.size(), c->mesh.vertexCount());
+        normalizeRows(c->weights, static_cast<std::uint32_t>(c->skeleton.root()));
+        validateCharacter(*c, "fuzz.attach");
+    } catch (const InputError&) {
+        return 0;  // each reader's errors are checked by its own target
+    }
+    Pose pose = Pose::identity(c->skeleton.size());
+    if (!part[3].empty()) {
+        try {
+            pose = parsePose(part[3], "fuzz.pose", c->skeleton.size());
+        } catch (const InputError&) {
+        }
+    }
+    bool finiteWeights = true;
+    // Negative weights (warned about at load) may cancel to nothing; that is no kernel bug.
+    for (float w : c->weights.weights) finiteWeights = finiteWeights && std::isfinite(w) && w >= 0.0f && w <= 1e6f;
+    for (SkinningMethod method : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
+        PosedCharacter posed(c);
+        posed.setSkinningMethod(method);
+        posed.setPose(pose);
+        const auto& positions = posed.positions();
+        require(positions.size() == c->mesh.positions.size(), "one skinned position per vertex");
+        posed.faceNormals();
+        // Coordinates of ordinary size, weights of ordinary size: the result must be finite.
+        bool ordinary = finiteWeights && finiteBind(c->skeleton);
+        for (const Vec3& p : c->mesh.positions) ordinary = ordinary && p.cwiseAbs().maxCoeff() <= 1e6f;
+        for (const Joint& j : c->skeleton.joints()) ordinary = ordinary && j.restTranslation.cwiseAbs().maxCoeff() <= 1e6f;
+        if (ordinary)
+            for (const Vec3& p : positions) require(p.allFinite(), "ordinary input skins to finite positions");
+    }
+    return 0;
+}
