@@ -41,6 +41,26 @@ struct Permute8 {
     Permute8(const KernelArgs&, __m256i idx) : j(idx) {}
     __m256 get(const float* row) const { return _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j); }
 };
+// Up to kMaxChunks * 8 joints: one permute per 8 joints (the permute reads only the
+// index's low 3 bits), each lane keeping its own chunk's value. Cheaper than a gather on
+// CPUs where a gather costs 20 cycles or more (AMD Zen measured here).
+constexpr int kMaxChunks = 4;
+struct PermuteChunks {
+    __m256i j;
+    int chunks;
+    __m256 inChunk[kMaxChunks];
+    PermuteChunks(const KernelArgs& a, __m256i idx) : j(idx), chunks((a.jointCount + 7) / 8) {
+        const __m256i chunk = _mm256_srli_epi32(idx, 3);
+        for (int c = 1; c < chunks; ++c)
+            inChunk[c] = _mm256_castsi256_ps(_mm256_cmpeq_epi32(chunk, _mm256_set1_epi32(c)));
+    }
+    __m256 get(const float* row) const {
+        __m256 v = _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j);
+        for (int c = 1; c < chunks; ++c)
+            v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(_mm256_loadu_ps(row + 8 * c), j), inChunk[c]);
+        return v;
+    }
+};
 struct Gather {
     __m256i j;
     Gather(const KernelArgs&, __m256i idx) : j(idx) {}
@@ -53,6 +73,7 @@ namespace marionette::skinning_detail {
 
 void skinBlocksAvx2(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     if (a.jointCount <= 8) skinBlocksWith<Avx2, Permute8>(a, b0, b1);
+    else if (a.jointCount <= 8 * kMaxChunks) skinBlocksWith<Avx2, PermuteChunks>(a, b0, b1);
     else skinBlocksWith<Avx2, Gather>(a, b0, b1);
 }
 
