@@ -19,7 +19,7 @@ namespace marionette::cli {
 namespace {
 struct RenderArgs {
     ModelOptions model;
-    std::string pose, output, size = "800x800", camera, colors = "plain", joint, method = "lbs";
+    std::string pose, output, size = "800x800", camera, target, colors = "plain", joint, method = "lbs";
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
     bool compare = false, noLegend = false;
@@ -59,6 +59,17 @@ void applyCamera(const std::string& text, render::OrbitCamera& camera) {
         if (values[2] <= 0) throw CLI::ValidationError("--camera", "the distance must be positive");
         camera.distance = values[2];
     }
+}
+
+// X,Y,Z: the point the camera orbits and looks at.
+Vec3 parseTarget(const std::string& text) {
+    std::istringstream in(text);
+    Vec3 p;
+    char comma1 = 0, comma2 = 0, extra = 0;
+    if (!(in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z()) || comma1 != ',' || comma2 != ',' || (in >> extra) ||
+        !p.allFinite())
+        throw CLI::ValidationError("--target", "'" + text + "' is not X,Y,Z");
+    return p;
 }
 
 int jointIndex(const Skeleton& skeleton, const std::string& text, const char* option) {
@@ -119,6 +130,7 @@ void run(const RenderArgs& args) {
     const Bounds rest = render::restBounds(posed), now = render::posedBounds(posed);
     camera.frame({rest.min.cwiseMin(now.min), rest.max.cwiseMax(now.max)}, first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
+    if (!args.target.empty()) camera.target = parseTarget(args.target);
 
     framebuffer.bind();
     if (args.compare) {
@@ -134,9 +146,9 @@ void run(const RenderArgs& args) {
     }
     render::Image image = framebuffer.read();
     if (args.compare) {
-        const int margin = std::max(4, height / 100);
-        render::drawCaption(image, margin, height - margin - std::max(1, (height + 499) / 500) * 20, "LBS");
-        render::drawCaption(image, width / 2 + margin, height - margin - std::max(1, (height + 499) / 500) * 20, "DQS");
+        const int margin = std::max(4, height / 60);
+        render::drawCaption(image, margin, margin, "LBS");
+        render::drawCaption(image, width / 2 + margin, margin, "DQS");
     }
     // The legend goes beside the picture, in the background's darker color, never over the character.
     if (!args.noLegend && options.showMesh)
@@ -158,6 +170,7 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_option("--camera", args->camera,
                     "YAW,PITCH[,DISTANCE]: orbit angles in degrees about the character (0,0 looks along -Z), "
                     "distance in model units (default: frame the character)");
+    cmd->add_option("--target", args->target, "X,Y,Z: the point the camera looks at (default: the character's center)");
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");

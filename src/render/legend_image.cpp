@@ -57,7 +57,7 @@ int textScale(const Image& image) { return std::max(1, (image.height + 499) / 50
 }  // namespace
 
 void drawCaption(Image& image, int x, int y, const std::string& text) {
-    const int scale = textScale(image), pad = 4 * scale;
+    const int scale = 2 * textScale(image), pad = 4 * scale;
     fillRect(image, x, y, x + textWidth(text, scale) + 2 * pad, y + 12 * scale + 2 * pad, {20, 22, 26}, 0.72f);
     drawText(image, x + pad, y + pad + scale, text, scale, {235, 235, 235});
 }

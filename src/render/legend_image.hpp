@@ -16,8 +16,8 @@ namespace marionette::render {
 // one is not tall enough. An empty legend gives the image unchanged.
 Image withLegend(const Image& image, const Legend& legend, const Vec3& panelColor);
 
-// Writes `text` with its top-left corner at (x, y) on a translucent dark box, at the same
-// image-dependent scale as the legend (a caption like "LBS" over a split view).
+// Writes `text` with its top-left corner at (x, y) on a translucent dark box, at twice
+// the legend's image-dependent scale (a caption like "LBS" over a split view).
 void drawCaption(Image& image, int x, int y, const std::string& text);
 
 }  // namespace marionette::render

@@ -1,5 +1,8 @@
 # Renderer tests. The offscreen ones draw through EGL on Mesa's surfaceless platform, so they
 # need no display and run inside `make test` anywhere Mesa's llvmpipe is installed.
+if(NOT TARGET marionette_render)
+  return()  # built with MARIONETTE_GUI=OFF: no renderer to test
+endif()
 add_executable(render_tests
   camera_test.cpp
   skeleton_geometry_test.cpp

@@ -121,6 +121,13 @@ TEST_F(OffscreenRender, SkeletonViewDrawsBoxesAndSpheres) {
     EXPECT_FALSE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0.04f, 0.05f)))));
     EXPECT_TRUE(isBackground(test::colorAt(image, test::project(camera, kSize, kSize, Vec3(0.5f, 0.08f, 0.05f)))));
 
+    // The skeleton follows the pose: turning the root 90 degrees about z swings the bone up.
+    PosedCharacter turned(test::barCharacter());
+    turned.setJointTransform(0, 0, 0, 1.5707963f);
+    const Image up = render(turned, o);
+    EXPECT_TRUE(isBackground(test::colorAt(up, test::project(camera, kSize, kSize, Vec3(0.5f, 0, 0.05f)))));
+    EXPECT_FALSE(isBackground(test::colorAt(up, test::project(camera, kSize, kSize, Vec3(0, 0.5f, 0.05f)))));
+
     // A selected joint and its bones are highlighted (orange: red over blue).
     o.selectedJoints = {0};
     const Image selected = render(bar, o);
@@ -248,6 +255,19 @@ TEST_F(OffscreenRender, GpuSkinningAgreesWithTheCpu) {
         for (std::size_t v = 0; v < cpu.size(); ++v) moved = std::max(moved, (cpu[v] - model->mesh.positions[v]).norm());
         EXPECT_GT(moved, 0.05f);
     }
+}
+
+TEST_F(OffscreenRender, GpuDualQuaternionsBlendAntipodalRotations) {
+    // Root turned 100 degrees and tip 170 more about z: their quaternions, as converted from
+    // the matrices, lie on opposite sides (q . q' < 0), and the half-and-half ring at x = 1
+    // twists the wrong way round unless the blend flips one of them.
+    PosedCharacter bar(test::barCharacter());
+    bar.setJointTransform(0, 0, 0, 1.7453293f);
+    bar.setJointTransform(1, 0, 0, 2.9670597f);
+    bar.setSkinningMethod(SkinningMethod::DualQuaternion);
+    const std::vector<Vec3> cpu = bar.positions();
+    const std::vector<Vec3> gpu = renderer_->gpuSkinnedPositions(bar, SkinningMethod::DualQuaternion);
+    for (std::size_t v = 0; v < cpu.size(); ++v) EXPECT_LT((cpu[v] - gpu[v]).norm(), 1e-4f) << "vertex " << v;
 }
 
 TEST_F(OffscreenRender, GpuSkinnedPictureMatchesTheCpuOne) {
