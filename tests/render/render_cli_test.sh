@@ -54,7 +54,7 @@ expect_fail "bad joint" "no joint 'elbow'" "$M" render "$C/Model1" --colors heat
 expect_fail "bad camera" "YAW,PITCH" "$M" render "$C/Model1" --camera 10,abc -o "$tmp/x.png"
 printf '0 0 0\n0 zero 0\n' >"$tmp/broken.pose"
 expect_fail "bad target" "X,Y,Z" "$M" render "$C/Model1" --target 1,2 -o "$tmp/x.png"
-"$M" render "$C/Model1" --size 64x64 --target 0.5,0.5,0.5 -o "$tmp/target.png" && ok || bad "--target"
+"$M" render "$C/Model1" --size 64x64 --target 0.2,0.3,0.5 -o "$tmp/target.png" && ok || bad "--target"
 cmp -s "$tmp/rest.png" "$tmp/target.png" && bad "--target did not move the camera" || ok
 expect_fail "bad pose" "broken.pose:2:" "$M" render "$C/Model1" --pose "$tmp/broken.pose" -o "$tmp/x.png"
 expect_fail "missing model" "nothere" "$M" render "$tmp/nothere" -o "$tmp/x.png"
