@@ -5,6 +5,7 @@ add_library(marionette_cli_commands STATIC
   pose_command.cpp
   bench_command.cpp
   weights_command.cpp
+  check_command.cpp
 )
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11)
 

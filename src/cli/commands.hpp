@@ -10,6 +10,7 @@ void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
 
 #ifdef MARIONETTE_HAVE_RENDER
 // `render`: a picture of a posed character, offscreen (render_command.cpp).

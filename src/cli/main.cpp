@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     marionette::cli::addPoseCommand(app);
     marionette::cli::addBenchCommand(app);
     marionette::cli::addWeightsCommand(app);
+    marionette::cli::addCheckCommand(app);
 #ifdef MARIONETTE_HAVE_RENDER
     marionette::cli::addRenderCommand(app);
 #endif

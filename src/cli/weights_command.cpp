@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "cli/commands.hpp"
 #include "core/builtin/builtin_characters.hpp"
@@ -77,7 +78,7 @@ Input loadInput(const WeightsArgs& a) {
         in.mesh = readObj(src.prefix + ".obj");
         return in;
     }
-    if (a.skel.empty() || a.mesh.empty()) throw CLI::ValidationError("weights: give a MODEL, or both --skel and --mesh");
+    if (a.skel.empty() || a.mesh.empty()) throw std::invalid_argument("weights: give a MODEL, or both --skel and --mesh");
     in.name = a.mesh;
     in.skeleton = readSkel(a.skel);
     in.mesh = readObj(a.mesh);

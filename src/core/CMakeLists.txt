@@ -30,6 +30,11 @@ add_library(marionette_core STATIC
   builtin/generalized_cylinder.cpp
   builtin/humanoid.cpp
   builtin/builtin_characters.cpp
+  builtin/joint_layout.cpp
+  builtin/automatic_skin.cpp
+  builtin/quadruped.cpp
+  builtin/desk_lamp.cpp
+  rig_check.cpp
   weights/bone_segments.cpp
   weights/weld.cpp
   weights/occlusion_bvh.cpp

@@ -5,7 +5,7 @@
 
 namespace marionette {
 
-std::vector<std::string> builtinCharacterNames() { return {"humanoid"}; }
+std::vector<std::string> builtinCharacterNames() { return {"humanoid", "dog", "lamp"}; }
 
 bool isBuiltinCharacter(const std::string& name) {
     for (const auto& n : builtinCharacterNames())
@@ -15,6 +15,8 @@ bool isBuiltinCharacter(const std::string& name) {
 
 CharacterPtr makeBuiltinCharacter(const std::string& name) {
     if (name == "humanoid") return std::make_shared<Character>(makeHumanoid());
+    if (name == "dog") return std::make_shared<Character>(makeQuadruped());
+    if (name == "lamp") return std::make_shared<Character>(makeDeskLamp());
     throw std::invalid_argument("no built-in character named '" + name + "'");
 }
 

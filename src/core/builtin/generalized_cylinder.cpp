@@ -104,12 +104,13 @@ void CharacterBuilder::addTube(const TubeSpec& spec) {
         mesh_.positions.push_back(p);
         weights_.addRow(weightsAt(a));
     };
-    addVertex(centerAt(0.0f), 0.0f);  // start pole
+    const float a0 = std::clamp(spec.startInset, 0.0f, total), a1 = std::max(a0, total - spec.endInset);
+    addVertex(centerAt(a0), a0);  // start pole
     const int rings = std::max(spec.rings, 2);
     const int sides = std::max(spec.sides, 3);
     for (int r = 1; r < rings; ++r) {
         const float s = static_cast<float>(r) / rings;
-        const float a = s * total;
+        const float a = a0 + s * (a1 - a0);
         const Vec3 c = centerAt(a);
         const float radius = spec.radius(s);
         const Eigen::Vector2f scale = spec.sectionScale(s);
@@ -118,7 +119,7 @@ void CharacterBuilder::addTube(const TubeSpec& spec) {
             addVertex(c + radius * (std::cos(theta) * scale.x() * u + std::sin(theta) * scale.y() * w), a);
         }
     }
-    addVertex(centerAt(total), total);  // end pole
+    addVertex(centerAt(a1), a1);  // end pole
     const std::uint32_t endPole = static_cast<std::uint32_t>(mesh_.positions.size() - 1);
     auto ring = [&](int r, int k) { return base + 1 + static_cast<std::uint32_t>((r - 1) * sides + (k % sides)); };
 

@@ -22,6 +22,10 @@ struct TubeSpec {
     // and ends at the last joint's position.
     std::vector<int> chain;
     float startExtension = 0.0f;
+    // Trims the tube: it starts `startInset` after its start and ends `endInset` before the
+    // last joint, so a rigid part (a lamp's arm) can stop short of the joint and leave room
+    // for a hinge.
+    float startInset = 0.0f, endInset = 0.0f;
     // Radius as a function of arc length s in [0, 1] over the whole tube; the ends are
     // closed with a pole, so a profile that falls towards 0 at s = 0 and 1 looks round.
     std::function<float(float s)> radius;

@@ -1,22 +1,19 @@
-// The built-in humanoid: a torso-neck-head tube of revolution, arm, leg and foot tubes.
+// The built-in humanoid: a torso-neck-head tube of revolution, arm, leg and foot tubes,
+// skinned by bone heat.
 #include <cmath>
 
+#include "core/builtin/automatic_skin.hpp"
 #include "core/builtin/builtin_characters.hpp"
 #include "core/builtin/generalized_cylinder.hpp"
+#include "core/builtin/joint_layout.hpp"
 
 namespace marionette {
 
 namespace {
 
-struct JointDef {
-    const char* name;
-    const char* parent;
-    Vec3 world;  // bind-pose position
-};
-
 Skeleton humanoidSkeleton() {
     const std::vector<JointDef> defs = {
-        {"pelvis", nullptr, {0, 0.95f, 0}},
+        {"pelvis", "", {0, 0.95f, 0}},
         {"spine", "pelvis", {0, 1.15f, 0}},
         {"chest", "spine", {0, 1.36f, 0}},
         {"neck", "chest", {0, 1.52f, 0}},
@@ -39,22 +36,7 @@ Skeleton humanoidSkeleton() {
         {"r_ankle", "r_knee", {-0.1f, 0.09f, 0}},
         {"r_toe_end", "r_ankle", {-0.1f, 0.03f, 0.17f}},
     };
-    std::vector<Joint> joints;
-    for (const auto& d : defs) {
-        Joint j;
-        j.name = d.name;
-        Vec3 parentWorld = Vec3::Zero();
-        if (d.parent) {
-            for (std::size_t p = 0; p < joints.size(); ++p)
-                if (joints[p].name == d.parent) {
-                    j.parent = static_cast<int>(p);
-                    parentWorld = defs[p].world;
-                }
-        }
-        j.restTranslation = d.world - parentWorld;
-        joints.push_back(j);
-    }
-    return Skeleton::fromJoints(std::move(joints), "built-in humanoid");
+    return skeletonFromLayout(defs, "built-in humanoid");
 }
 
 }  // namespace
@@ -114,7 +96,7 @@ Character makeHumanoid() {
         b.addTube(foot);
     }
     c.mesh = std::move(b.mesh());
-    c.weights = std::move(b.weights());
+    skinWithBoneHeat(c);
     return c;
 }
 

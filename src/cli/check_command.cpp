@@ -1,0 +1,73 @@
+// `marionette check MODEL`: a linter for rigs. Exit status 0 when nothing serious was
+// found, 2 when something was (see core/rig_check.hpp for which findings are serious), 1
+// when the model cannot be read at all.
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+#include "core/rig_check.hpp"
+
+namespace marionette::cli {
+
+namespace {
+
+struct CheckArgs {
+    ModelOptions model;
+    RigCheckOptions rig;
+};
+
+RigSourceNames namesOf(const ModelSource& src) {
+    RigSourceNames n;
+    if (!src.builtin.empty()) {
+        n.skeleton = n.mesh = n.weights = "built-in " + src.builtin;
+        return n;
+    }
+    n.skeleton = !src.skel.empty() ? src.skel : src.prefix + ".skel";
+    n.mesh = !src.mesh.empty() ? src.mesh : src.prefix + ".obj";
+    n.weights = !src.weights.empty() ? src.weights : src.prefix + ".attach";
+    return n;
+}
+
+const char* label(Severity s) {
+    switch (s) {
+        case Severity::Serious: return "serious";
+        case Severity::Warning: return "warning";
+        case Severity::Note: return "note";
+    }
+    return "";
+}
+
+void run(const CheckArgs& a) {
+    ModelSource src = a.model.source();
+    src.rawWeights = true;  // the rows as the file has them: the loader's normalization would hide problems
+    const CharacterPtr c = loadCharacter(src);
+    const std::vector<RigFinding> findings = checkRig(*c, a.rig, namesOf(src));
+    std::printf("%s: %d joints, %d vertices, %d triangles\n", src.describe().c_str(), c->skeleton.size(),
+                c->mesh.vertexCount(), c->mesh.triangleCount());
+    for (Severity s : {Severity::Serious, Severity::Warning, Severity::Note})
+        for (const auto& f : findings)
+            if (f.severity == s) std::printf("%s: %s\n", label(s), f.what.c_str());
+    const int serious = countSeverity(findings, Severity::Serious);
+    std::printf("%d serious, %d warnings, %d notes\n", serious, countSeverity(findings, Severity::Warning),
+                countSeverity(findings, Severity::Note));
+    std::fflush(stdout);
+    if (serious > 0) throw CLI::RuntimeError(2);
+}
+
+}  // namespace
+
+void addCheckCommand(CLI::App& app) {
+    auto* cmd = app.add_subcommand("check", "Lint a rig: bad weight rows, unused joints, degenerate bones and triangles, "
+                                            "tearing duplicates. Exit 2 when something serious is found");
+    auto a = std::make_shared<CheckArgs>();
+    a->model.add(*cmd);
+    cmd->add_option("--max-influences,-k", a->rig.maxInfluences, "Warn about vertices with more influences than this")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
+    cmd->add_option("--sum-tolerance", a->rig.sumTolerance, "How far from 1 a weight row may sum")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0f, 1.0f));
+    cmd->final_callback([a] { run(*a); });
+}
+
+}  // namespace marionette::cli
