@@ -34,7 +34,7 @@ Mat3 normalMatrix(const Mat4& modelView) { return modelView.topLeftCorner<3, 3>(
 }  // namespace
 
 struct Renderer::Impl {
-    GlProgram mesh{"mesh", {shaders::kMeshVertex, shaders::kMeshGeometry, shaders::kLitFragment, {}}};
+    GlProgram mesh{"mesh", {shaders::kMeshVertex, nullptr, shaders::kLitFragment, {}}};
     GlProgram feedback{"skinning feedback", {shaders::kMeshVertex, nullptr, nullptr, {"vWorldPosition"}}};
     GlProgram solid{"solid", {shaders::kSolidVertex, nullptr, shaders::kLitFragment, {}}};
     GlProgram lines{"lines", {shaders::kLineVertex, nullptr, shaders::kLineFragment, {}}};
@@ -163,6 +163,7 @@ struct Renderer::Impl {
         solid.use();
         solid.set("uProjection", projection);
         solid.set("uLightDirection", Vec3(options.lightDirection.normalized()));
+        solid.set("uFlat", 0);
         MatrixStack stack;
         stack.reserve(64);
         stack.push(view);
@@ -193,6 +194,7 @@ struct Renderer::Impl {
         solid.use();
         solid.set("uProjection", projection);
         solid.set("uLightDirection", Vec3(options.lightDirection.normalized()));
+        solid.set("uFlat", 0);
         const Vec3 colors[3] = {{0.90f, 0.20f, 0.20f}, {0.25f, 0.80f, 0.25f}, {0.25f, 0.45f, 0.95f}};
         for (int axis = 0; axis < 3; ++axis) {
             Vec3 scale = Vec3::Constant(thickness);

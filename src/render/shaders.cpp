@@ -13,15 +13,17 @@ layout(location = 2) in vec3 aColor;
 layout(location = 3) in uvec2 aInfluences;
 
 uniform mat4 uViewProjection;
+uniform mat4 uView;
 uniform int uSkinning;  // 0: positions are already skinned; 1: linear blend; 2: dual quaternions
 uniform usamplerBuffer uInfluenceJoints;
 uniform samplerBuffer uInfluenceWeights;
 uniform samplerBuffer uJointMatrices;
 uniform samplerBuffer uJointDualQuats;
 
-out vec3 vWorldPosition;
-out vec3 vWorldNormal;
-out vec3 vColor;
+out vec3 vWorldPosition;  // what transform feedback reads back
+out vec3 fViewPosition;
+out vec3 fViewNormal;
+out vec3 fColor;
 
 void skinLinearBlend(inout vec3 p, inout vec3 n) {
     vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
@@ -67,40 +69,10 @@ void main() {
     if (uSkinning == 1) skinLinearBlend(p, n);
     else if (uSkinning == 2) skinDualQuaternion(p, n);
     vWorldPosition = p;
-    vWorldNormal = n;
-    vColor = aColor;
+    fViewPosition = (uView * vec4(p, 1.0)).xyz;
+    fViewNormal = mat3(uView) * n;
+    fColor = aColor;
     gl_Position = uViewProjection * vec4(p, 1.0);
-}
-)";
-
-// Flat shading needs one normal per face, made here from the three skinned corners, so it
-// is right for CPU and GPU skinning alike; smooth shading passes the vertex normals on.
-const char* const kMeshGeometry = R"(#version 330 core
-layout(triangles) in;
-layout(triangle_strip, max_vertices = 3) out;
-
-uniform mat4 uView;
-uniform int uFlat;
-
-in vec3 vWorldPosition[];
-in vec3 vWorldNormal[];
-in vec3 vColor[];
-out vec3 fViewPosition;
-out vec3 fViewNormal;
-out vec3 fColor;
-
-void main() {
-    vec3 face = cross(vWorldPosition[1] - vWorldPosition[0], vWorldPosition[2] - vWorldPosition[0]);
-    float len = length(face);
-    face = len > 0.0 ? face / len : vec3(0.0);
-    for (int i = 0; i < 3; ++i) {
-        fViewPosition = (uView * vec4(vWorldPosition[i], 1.0)).xyz;
-        fViewNormal = mat3(uView) * (uFlat != 0 ? face : vWorldNormal[i]);
-        fColor = vColor[i];
-        gl_Position = gl_in[i].gl_Position;
-        EmitVertex();
-    }
-    EndPrimitive();
 }
 )";
 
@@ -114,10 +86,15 @@ in vec3 fColor;
 out vec4 outColor;
 
 uniform vec3 uLightDirection;  // towards the key light, camera space, unit length
+uniform int uFlat;             // 1: ignore fViewNormal, use the face's own normal
 
 void main() {
     vec3 v = normalize(-fViewPosition);
     vec3 n = length(fViewNormal) > 0.0 ? normalize(fViewNormal) : v;
+    // Flat shading: the face's normal, made here from the skinned positions. Across one
+    // triangle the position is linear, so its screen derivatives span the triangle's plane
+    // and their cross product is the face normal, whether the CPU or the GPU skinned it.
+    if (uFlat != 0) n = normalize(cross(dFdx(fViewPosition), dFdy(fViewPosition)));
     if (dot(n, v) < 0.0) n = -n;
     vec3 fillDirection = normalize(vec3(-uLightDirection.x, 0.2, 0.5));
     vec3 albedo = pow(fColor, vec3(2.2));

@@ -3,10 +3,9 @@
 
 namespace marionette::render::shaders {
 
-// The skinned mesh: vertex (optionally skinning on the GPU), geometry (per-face normals
-// for flat shading), and the lit fragment shader shared with the skeleton's solids.
+// The skinned mesh's vertex shader (optionally skinning on the GPU), and the lit fragment
+// shader it shares with the skeleton's solids (flat shading makes per-face normals there).
 extern const char* const kMeshVertex;
-extern const char* const kMeshGeometry;
 extern const char* const kLitFragment;
 // Spheres, boxes and axis bars: positions and normals through one model-view matrix.
 extern const char* const kSolidVertex;

@@ -68,6 +68,32 @@ TEST_F(OffscreenRender, MeshCoversWhereItProjects) {
     EXPECT_TRUE(isBackground(image.color(kSize - 1, kSize - 1)));
 }
 
+TEST_F(OffscreenRender, FlatShadingGivesEachFaceOneNormal) {
+    // The bar's front face, near its top and bottom edges: one face, so one shade when flat;
+    // smooth shading bends the normals towards the top and bottom faces there.
+    PosedCharacter bar(test::barCharacter());
+    const OrbitCamera camera = test::frontCamera();
+    const Vec3 nearTop(0.5f, 0.17f, 0.2f), nearBottom(0.5f, -0.17f, 0.2f);
+    auto at = [&](const Image& image, const Vec3& p) { return test::colorAt(image, test::project(camera, kSize, kSize, p)); };
+    ViewOptions o = bare();
+    const Image flat = render(bar, o);
+    EXPECT_LT(test::difference(at(flat, nearTop), at(flat, nearBottom)), 0.03f);
+    // Seen from above, the top and front faces face different ways, so they differ in shade.
+    OrbitCamera above = camera;
+    above.pitch = 0.6f;
+    const Image tilted = render(bar, o, above);
+    const Vec3 top = test::colorAt(tilted, test::project(above, kSize, kSize, Vec3(0.5f, 0.2f, 0)));
+    const Vec3 front = test::colorAt(tilted, test::project(above, kSize, kSize, Vec3(0.5f, 0, 0.2f)));
+    EXPECT_GT(test::difference(top, front), 0.05f) << top.transpose() << " / " << front.transpose();
+
+    o.shading = Shading::Smooth;
+    const Image smooth = render(bar, o);
+    EXPECT_GT(test::difference(at(smooth, nearTop), at(smooth, nearBottom)), 0.05f);
+    o.skinningDevice = SkinningDevice::Gpu;  // the shader's own normals agree
+    const Image gpuSmooth = render(bar, o);
+    EXPECT_LT(test::difference(at(gpuSmooth, nearTop), at(smooth, nearTop)), 0.03f);
+}
+
 TEST_F(OffscreenRender, BackgroundIsAVerticalGradient) {
     PosedCharacter bar(test::barCharacter());
     ViewOptions o = bare();
