@@ -151,7 +151,11 @@ void run(const RenderArgs& args) {
         render::drawCaption(image, width / 2 + margin, margin, "DQS");
     }
     // The legend goes beside the picture, in the background's darker color, never over the character.
-    if (!args.noLegend && options.showMesh)
+    // In the skeleton view only the joint spheres carry colors (their hues), so only the
+    // joint legends apply there.
+    const bool colorsShown = options.showMesh || options.colorMode == render::ColorMode::JointHues ||
+                             options.colorMode == render::ColorMode::DominantJoint;
+    if (!args.noLegend && colorsShown)
         image = render::withLegend(image, render::legendFor(*character, options.colorMode, options.effectiveHeatJoint()),
                                    options.backgroundBottom);
     render::writeImage(args.output, image, args.quality);

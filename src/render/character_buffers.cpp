@@ -63,6 +63,9 @@ CharacterBuffers::CharacterBuffers(const Character& c)
     jointsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, joints.data(), joints.size() * sizeof(std::uint32_t), GL_STATIC_DRAW);
     weightsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, weights.data(), weights.size() * sizeof(float), GL_STATIC_DRAW);
     const std::size_t jointCount = std::max(c.skeleton.size(), 1);
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    gpuSkinnable_ = joints.size() <= std::size_t(maxTexels) && jointCount * 3 <= std::size_t(maxTexels);
     matricesBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, nullptr, jointCount * 12 * sizeof(float), GL_STREAM_DRAW);
     dualQuatsBuffer_ = makeBuffer(GL_TEXTURE_BUFFER, nullptr, jointCount * 8 * sizeof(float), GL_STREAM_DRAW);
     jointsTexture_ = makeTextureBuffer(jointsBuffer_, GL_R32UI);

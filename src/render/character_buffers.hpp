@@ -33,6 +33,9 @@ public:
     void drawTriangles() const;
     void drawPoints() const;  // every vertex once, for transform feedback
     int vertexCount() const { return vertexCount_; }
+    // False when the weights or joints exceed the driver's texture buffer size: the renderer
+    // skins on the CPU then.
+    bool gpuSkinnable() const { return gpuSkinnable_; }
 
 private:
     void pointAttribute(unsigned buffer, int location);
@@ -43,6 +46,7 @@ private:
     unsigned colors_ = 0, influences_ = 0;
     unsigned jointsBuffer_ = 0, weightsBuffer_ = 0, matricesBuffer_ = 0, dualQuatsBuffer_ = 0;
     unsigned jointsTexture_ = 0, weightsTexture_ = 0, matricesTexture_ = 0, dualQuatsTexture_ = 0;
+    bool gpuSkinnable_ = true;
     bool haveColors_ = false;
     ColorMode colorMode_ = ColorMode::Plain;
     int colorJoint_ = -1;

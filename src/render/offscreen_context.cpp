@@ -69,10 +69,17 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         throw std::runtime_error("offscreen rendering: image size " + std::to_string(width) + "x" +
                                  std::to_string(height) + " is out of range (1..16384)");
-    GLint maxSamples = 1;
+    GLint maxSize = 0, maxSamples = 1;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+    if (width > maxSize || height > maxSize)
+        throw std::runtime_error("offscreen rendering: image size " + std::to_string(width) + "x" +
+                                 std::to_string(height) + " is larger than this driver allows (" +
+                                 std::to_string(maxSize) + " a side)");
     glGetIntegerv(GL_MAX_SAMPLES, &maxSamples);
     if (samples_ > maxSamples) samples_ = maxSamples;
     if (samples_ < 1) samples_ = 1;
+    while (glGetError() != GL_NO_ERROR) {
+    }  // start from a clean error state, so a failure below is ours
 
     auto makeTarget = [&](unsigned& fbo, unsigned& color, unsigned* depth, int sampleCount) {
         glGenFramebuffers(1, &fbo);
@@ -88,6 +95,10 @@ OffscreenFramebuffer::OffscreenFramebuffer(int width, int height, int samples)
                                              GL_DEPTH24_STENCIL8, width, height);
             glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, *depth);
         }
+        if (glGetError() == GL_OUT_OF_MEMORY)
+            throw std::runtime_error("offscreen rendering: not enough memory for a " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " image with " + std::to_string(sampleCount) +
+                                     " samples (try a smaller --size or --samples 1)");
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
             throw std::runtime_error("offscreen rendering: the framebuffer is incomplete");
     };

@@ -99,7 +99,7 @@ struct Renderer::Impl {
     // (joint transforms uploaded). Returns the uSkinning value the vertex shader needs.
     int prepareMesh(PosedCharacter& posed, CharacterBuffers& buffers, const ViewOptions& options, bool wantNormals) {
         const Character& c = posed.character();
-        if (options.skinningDevice == SkinningDevice::Gpu) {
+        if (options.skinningDevice == SkinningDevice::Gpu && buffers.gpuSkinnable()) {
             // Only forward kinematics runs on the CPU: no vertex is touched here.
             forwardKinematics(c.skeleton, posed.pose(), jointScratch);
             skinningTransforms(jointScratch, c.skeleton.inverseBinds(), skinScratch);
@@ -181,7 +181,10 @@ struct Renderer::Impl {
                     const Vec3 offset = skeleton.restLocal(child).translation();
                     if (offset.norm() <= 1e-7f) continue;  // a zero-length bone has no direction
                     stack.push(boneBoxTransform(offset, sizes.boneHalfWidth));
-                    drawSolid(cube, stack.top(), selected ? kSelectedColor : kBoneColor);
+                    // A bone turns with its parent joint j, as do the vertices j weighs: in
+                    // the hue modes it wears j's hue, so the mesh's legend reads on it too.
+                    const Vec3 boneColor = hueJoints ? jointColor(j, skeleton.size()) : kBoneColor;
+                    drawSolid(cube, stack.top(), selected ? kSelectedColor : boneColor);
                     stack.pop();
                 }
             },
@@ -265,6 +268,9 @@ void Renderer::draw(const std::vector<PosedCharacter*>& characters, const OrbitC
 std::vector<Vec3> Renderer::gpuSkinnedPositions(PosedCharacter& posed, SkinningMethod method) {
     Impl& d = *impl_;
     CharacterBuffers& buffers = d.buffersFor(posed);
+    if (!buffers.gpuSkinnable())
+        throw std::runtime_error("renderer: " + posed.character().name + " has more weights than this driver's "
+                                 "texture buffers hold; it is skinned on the CPU");
     ViewOptions options;
     options.skinningDevice = SkinningDevice::Gpu;
     options.skinningMethod = method;

@@ -41,6 +41,10 @@ cmp -s "$tmp/rest.png" "$tmp/bent.png" && bad "the pose did not change the pictu
 w=$(png_size "$tmp/heat.png"); [ "${w%x*}" -gt 200 ] && [ "${w#*x}" = 200 ] && ok || bad "legend beside: got $w"
 "$M" render "$C/Model1" --size 200x200 --colors joints --no-legend -o "$tmp/nolegend.png" && ok || bad "--no-legend"
 [ "$(png_size "$tmp/nolegend.png")" = "200x200" ] && ok || bad "--no-legend size"
+"$M" render "$C/Model1" --size 200x200 --colors heat --joint 5 --skeleton -o "$tmp/skelheat.png" && ok || bad "skeleton heat"
+[ "$(png_size "$tmp/skelheat.png")" = "200x200" ] && ok || bad "a skeleton view has no weight legend"
+"$M" render "$C/Model1" --size 200x200 --colors joints --skeleton -o "$tmp/skelhues.png" && ok || bad "skeleton hues"
+w=$(png_size "$tmp/skelhues.png"); [ "${w%x*}" -gt 200 ] && ok || bad "skeleton hues legend: got $w"
 "$M" render "$C/Model1" --size 128x64 --compare --gpu --smooth -o "$tmp/split.png" && ok || bad "--compare --gpu --smooth"
 "$M" render "$C/Model1" --size 64x64 --camera 90,30,3 --method dqs -o "$tmp/cam.png" && ok || bad "--camera --method"
 
