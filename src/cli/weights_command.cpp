@@ -62,26 +62,27 @@ struct Input {
     Mesh mesh;
 };
 
+// MODEL names a built-in or a prefix; --skel and --mesh override the prefix's files.
 Input loadInput(const WeightsArgs& a) {
-    Input in;
-    if (!a.model.empty() && a.skel.empty() && a.mesh.empty()) {
+    std::string prefix;
+    if (!a.model.empty()) {
         const ModelSource src = ModelSource::fromArgument(a.model);
-        if (!src.builtin.empty()) {
+        if (!src.builtin.empty() && a.skel.empty() && a.mesh.empty()) {
             const CharacterPtr c = makeBuiltinCharacter(src.builtin);
             return {c->name, c->skeleton, c->mesh};
         }
-        if (!std::filesystem::exists(src.prefix + ".skel"))
-            throw std::invalid_argument("no model '" + a.model + "': there is no " + src.prefix +
+        prefix = src.prefix.empty() ? a.model : src.prefix;
+        if ((a.skel.empty() || a.mesh.empty()) && !std::filesystem::exists(prefix + ".skel") &&
+            !std::filesystem::exists(prefix + ".obj"))
+            throw std::invalid_argument("no model '" + a.model + "': there is no " + prefix +
                                         ".skel and no built-in character of that name");
-        in.name = src.prefix;
-        in.skeleton = readSkel(src.prefix + ".skel");
-        in.mesh = readObj(src.prefix + ".obj");
-        return in;
+    } else if (a.skel.empty() || a.mesh.empty()) {
+        throw std::invalid_argument("weights: give a MODEL, or both --skel and --mesh");
     }
-    if (a.skel.empty() || a.mesh.empty()) throw std::invalid_argument("weights: give a MODEL, or both --skel and --mesh");
-    in.name = a.mesh;
-    in.skeleton = readSkel(a.skel);
-    in.mesh = readObj(a.mesh);
+    Input in;
+    in.name = prefix.empty() ? a.mesh : prefix;
+    in.skeleton = readSkel(a.skel.empty() ? prefix + ".skel" : a.skel);
+    in.mesh = readObj(a.mesh.empty() ? prefix + ".obj" : a.mesh);
     return in;
 }
 

@@ -4,6 +4,7 @@ add_executable(weights_tests
   degenerate_mesh_test.cpp
   rig_check_test.cpp
   builtin_characters_test.cpp
+  weight_agreement_test.cpp
 )
 target_link_libraries(weights_tests PRIVATE marionette_core GTest::gtest_main)
 target_compile_definitions(weights_tests PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")

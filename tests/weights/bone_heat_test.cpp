@@ -30,11 +30,15 @@ void expectPartitionOfUnity(const SkinWeights& w, int vertexCount) {
 TEST(BoneHeat, WeightsArePartitionOfUnityWithBoundedInfluences) {
     const Arm arm = makeArm();
     BoneHeatOptions o = noLeaves();
-    o.maxInfluences = 2;
     const BoneHeatResult r = computeBoneHeatWeights(arm.skeleton, arm.mesh, o);
     expectPartitionOfUnity(r.weights, arm.mesh.vertexCount());
-    EXPECT_LE(r.weights.maxInfluences(), 2);
+    EXPECT_EQ(r.weights.maxInfluences(), 2);
     EXPECT_TRUE(r.notes.empty()) << r.notes.front();
+    // Keeping only the largest weight renormalizes the blended rows back to 1.
+    o.maxInfluences = 1;
+    const BoneHeatResult rigid = computeBoneHeatWeights(arm.skeleton, arm.mesh, o);
+    expectPartitionOfUnity(rigid.weights, arm.mesh.vertexCount());
+    EXPECT_EQ(rigid.weights.maxInfluences(), 1);
 }
 
 TEST(BoneHeat, EachVertexFollowsTheBoneNearestIt) {

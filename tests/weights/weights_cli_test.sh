@@ -44,6 +44,9 @@ expect_status "check auto weights" 0 "^0 serious" "$M" check --skel "$C/Model1.s
 grep -q "bone heat \[#" "$tmp/err" && ok || bad "no progress bar with --progress"
 "$M" weights --skel "$C/Model2.skel" --mesh "$C/Model2.obj" -o "$tmp/m2.attach" >/dev/null 2>"$tmp/err"
 grep -q "bone heat" "$tmp/err" && bad "progress bar drawn into a file" || ok
+# a prefix with one file overridden
+"$M" weights "$C/Model1" --mesh "$C/Model1.obj" -o "$tmp/o.attach" >/dev/null && cmp -s "$tmp/o.attach" "$tmp/auto.attach" && ok || bad "prefix with --mesh"
+expect_status "no such model" 1 "no model '.*nothing'" "$M" weights "$tmp/nothing" -o "$tmp/never.attach"
 # fewer influences when asked
 "$M" weights "$C/Model1" -o "$tmp/k2.attach" --max-influences 2 >/dev/null || bad "weights -k 2"
 awk '{ n = 0; for (i = 1; i <= NF; i++) if ($i != 0) n++; if (n > 2) bad++ } END { exit bad > 0 }' "$tmp/k2.attach" && ok || bad "--max-influences 2 not honored"
