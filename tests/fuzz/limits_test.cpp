@@ -216,3 +216,10 @@ TEST(Limits, TranslationsThatAddUpPastAFloatAreAnError) {
                      "joint 2's bind position is beyond the float range");
     EXPECT_EQ(parseSkel("3e38 0 0 -1\n-3e38 0 0 0\n3e38 0 0 1\n", "a.skel").size(), 3);  // back and forth is fine
 }
+
+TEST(Limits, ReadingADirectoryIsAClearError) {
+    // It used to seek to a directory's "end", take that for a size and die of std::bad_alloc.
+    const TempDir dir;
+    std::filesystem::create_directory(dir.file("Model1.skel"));
+    expectInputError([&] { readSkel(dir.file("Model1.skel")); }, 0, "is a directory, not a file");
+}

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -10,6 +11,10 @@
 namespace marionette {
 
 std::string readTextFile(const std::string& path) {
+    // A directory opens like a file, and seeking to its end gives a nonsense size (the
+    // allocation for it failed with std::bad_alloc): say what it is instead.
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open file");
     // Read straight into a string of the file's size: a growing stream buffer would hold up
