@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <cstdio>
 #include <random>
 #include <string>
 
+#include "core/io/attach_reader.hpp"
 #include "core/io/text_scanner.hpp"
 
 using namespace marionette;
@@ -24,6 +26,16 @@ void expectSameAsFromChars(const TextScanner& in, const std::string& s) {
     const float got = in.parseFloat(s, "value"), want = viaFromChars(s);
     ASSERT_EQ(std::signbit(got), std::signbit(want)) << s;
     ASSERT_EQ(got, want) << s;
+}
+
+void expectAttachError(const std::string& text, int joints, int vertices, int line, const std::string& needle) {
+    try {
+        parseAttach(text, "w.attach", joints, vertices);
+        ADD_FAILURE() << "expected an error containing '" << needle << "'";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), line) << e.what();
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace
@@ -51,4 +63,40 @@ TEST(ReaderFastPath, LeavesErrorsToTheGeneralPath) {
     const TextScanner in("", "test.attach");
     for (const char* bad : {"-", ".", "1.2.3", "0x10", "1-", "--1", "nan", "1e40"})
         EXPECT_THROW(in.parseFloat(bad, "weight"), InputError) << bad;
+}
+
+TEST(ReaderFastPath, AttachRowsReadTheSameEitherWay) {
+    // The same weights written plainly (the one-pass row reader) and in exponent form (which
+    // only the general path reads) must give identical SkinWeights, blank and odd lines included.
+    std::mt19937 rng(5);
+    std::string plain, general;
+    const int joints = 7, vertices = 3000;
+    for (int v = 0; v < vertices; ++v) {
+        if (v % 500 == 0) {
+            plain += "\n";
+            general += "   \t\n";
+        }
+        for (int c = 1; c < joints; ++c) {
+            const int milli = rng() % 3 == 0 ? static_cast<int>(rng() % 1000) : 0;
+            char a[32], b[32];
+            std::snprintf(a, sizeof a, "%d.%03d", milli / 1000, milli % 1000);
+            std::snprintf(b, sizeof b, "%de-3", milli);
+            plain += a;
+            general += b;
+            plain += c + 1 < joints ? " " : (v % 3 ? "\r\n" : "\n");
+            general += c + 1 < joints ? "\t" : " # comment\n";
+        }
+    }
+    const SkinWeights p = parseAttach(plain, "plain.attach", joints, vertices);
+    const SkinWeights g = parseAttach(general, "general.attach", joints, vertices);
+    EXPECT_EQ(p.offsets, g.offsets);
+    EXPECT_EQ(p.joints, g.joints);
+    EXPECT_EQ(p.weights, g.weights);
+    EXPECT_GT(p.joints.size(), 1000u);
+}
+
+TEST(ReaderFastPath, AttachErrorsStillNameTheLine) {
+    expectAttachError("0 0.5\n0 0.5 0.1\n", 3, 2, 2, "expected 2 weights");
+    expectAttachError("0 0.5\n0 abc\n", 3, 2, 2, "is not a number");
+    expectAttachError("0 0.5\n0 0.5\n0 1\n", 3, 2, 3, "more weight rows");
 }

@@ -8,6 +8,43 @@
 
 namespace marionette {
 
+namespace {
+
+// The common row, exactly `columns` plain decimals, in one pass without splitting it into
+// fields first: appends its nonzero weights (their joints ascend, as SkinWeights wants)
+// and returns true. Returns false, having appended nothing, for anything else (a blank
+// line, a wrong count, any other number form), which the general path then reads or reports.
+bool appendPlainRow(std::string_view line, int columns, SkinWeights& w) {
+    const std::size_t mark = w.joints.size();
+    int column = 0;
+    for (std::size_t i = 0;;) {
+        while (i < line.size() && isFieldSeparator(line[i])) ++i;
+        if (i == line.size()) break;
+        const std::size_t start = i;
+        while (i < line.size() && !isFieldSeparator(line[i])) ++i;
+        double value;
+        if (column == columns || !parseSimpleDecimal(line.substr(start, i - start), value)) {
+            w.joints.resize(mark);
+            w.weights.resize(mark);
+            return false;
+        }
+        if (static_cast<float>(value) != 0.0f) {
+            w.joints.push_back(static_cast<std::uint32_t>(column + 1));
+            w.weights.push_back(static_cast<float>(value));
+        }
+        ++column;
+    }
+    if (column != columns || column == 0) {
+        w.joints.resize(mark);
+        w.weights.resize(mark);
+        return false;
+    }
+    w.offsets.push_back(static_cast<std::uint32_t>(w.joints.size()));
+    return true;
+}
+
+}  // namespace
+
 SkinWeights parseAttach(std::string_view text, const std::string& source, int jointCount, int vertexCount) {
     TextScanner in(text, source);
     const int columns = jointCount - 1;
@@ -16,6 +53,10 @@ SkinWeights parseAttach(std::string_view text, const std::string& source, int jo
     std::vector<std::pair<std::uint32_t, float>> row;
     int rows = 0;
     while (in.nextLine()) {
+        if (rows < vertexCount && appendPlainRow(in.line(), columns, w)) {
+            ++rows;
+            continue;
+        }
         const auto& f = in.fields();
         if (f.empty()) continue;  // blank (trailing) lines
         if (static_cast<int>(f.size()) != columns)

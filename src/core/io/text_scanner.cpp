@@ -59,16 +59,6 @@ bool TextScanner::nextLine() {
     return true;
 }
 
-namespace {
-
-// ' ', '\t', '\v', '\f', '\r' (a line holds no '\n'), in two comparisons: the split
-// loop runs once per byte of every file.
-bool isFieldSeparator(char c) {
-    return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');
-}
-
-}  // namespace
-
 const std::vector<std::string_view>& TextScanner::fields() {
     if (split_) return fields_;
     fields_.clear();
@@ -124,6 +114,8 @@ bool underflows(std::string_view digits) {
     return place + exponent < 0;
 }
 
+}  // namespace
+
 // The common case, [-]digits[.digits] with at most 15 digits, without from_chars: the
 // digits make an integer m < 2^53 and m / 10^k (k <= 15) is one correctly rounded division
 // of two exact doubles, so the result is the same double from_chars would give (Clinger's
@@ -152,8 +144,6 @@ bool parseSimpleDecimal(std::string_view f, double& out) {
     out = negative ? -value : value;
     return true;
 }
-
-}  // namespace
 
 float TextScanner::parseFloat(std::string_view f, const char* what) const {
     if (double simple; parseSimpleDecimal(f, simple)) return static_cast<float>(simple);

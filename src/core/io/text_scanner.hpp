@@ -49,6 +49,14 @@ private:
     bool split_ = false;
 };
 
+// parseFloat's fast path, for readers with their own loops: [-]digits[.digits] with at
+// most 15 digits gives the same double as std::from_chars; false for anything else.
+bool parseSimpleDecimal(std::string_view field, double& out);
+// The field separators: ' ', '\t', '\v', '\f', '\r'.
+inline bool isFieldSeparator(char c) {
+    return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');
+}
+
 // For messages: the field, cut short when it is huge.
 std::string quoted(std::string_view field);
 

@@ -55,7 +55,7 @@ void fillJointTable(SkinningMethod method, const AffineList& m, std::vector<floa
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
     const int rows = method == SkinningMethod::LinearBlend ? kLbsRows : kDqsRows;
-    table.assign(static_cast<std::size_t>(rows) * stride + kBlock, 0.0f);
+    table.assign(static_cast<std::size_t>(rows) * stride, 0.0f);
     for (int j = 0; j < joints; ++j) {
         if (method == SkinningMethod::LinearBlend) {
             const float* col = m[j].matrix().data();  // column-major 4x4

@@ -4,11 +4,12 @@
 // Vertices keep the mesh's order and are grouped in blocks of 16 (one AVX-512 register).
 // Within a block everything is structure-of-arrays: a row of 16 x's, then y's, z's; one
 // row of 16 joint indices and one of 16 weights per influence. A block has as many
-// influence rows as its widest vertex; narrower vertices are padded with weight 0. In the
-// course models neighbouring vertices have similar influence counts, so the padding is
-// small (Model1: 5.64 influences on average, 6.9 rows a block) and no kernel branches per
-// vertex. Each vertex's influences are sorted heaviest first: DQS flips signs against the
-// first one.
+// influence rows as its widest vertex; narrower vertices are padded with weight 0, so no
+// kernel branches per vertex. The price: on the course models a block's widest vertex has
+// about twice the mean count (Model1: 5.64 influences on average, 11.3 rows a block).
+// Grouping vertices by influence count would halve that work but scatter the output; see
+// docs/performance.md. Each vertex's influences are sorted heaviest first: DQS flips signs
+// against the first one.
 #pragma once
 
 #include <cstdint>

@@ -23,7 +23,8 @@ public:
 
     // Runs task(0) .. task(tasks - 1), task 0 on the calling thread and the others on the
     // workers, and returns when all are done. tasks <= threadCount(). Calls from several
-    // threads are served one after the other.
+    // threads are served one after the other. task must not throw (the skinning kernels
+    // cannot): an exception on a worker would end the program.
     void run(int tasks, const std::function<void(int)>& task);
 
     // Splits [0, count) into at most threadCount() contiguous ranges of at least `grain`
