@@ -18,3 +18,10 @@ if(TARGET marionette_render)
   target_link_libraries(marionette_cli_commands PUBLIC marionette_render)
   target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_RENDER)
 endif()
+
+# The viewer (src/app), when it is built: `marionette view` and the bare `marionette [MODEL]`.
+if(TARGET marionette_app)
+  target_sources(marionette_cli_commands PRIVATE view_command.cpp)
+  target_link_libraries(marionette_cli_commands PUBLIC marionette_app)
+  target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_VIEWER)
+endif()

@@ -17,4 +17,9 @@ void addCheckCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 #endif
 
+#ifdef MARIONETTE_HAVE_VIEWER
+// `view` and the bare `marionette [MODEL]` form (view_command.cpp).
+void addViewerCommands(CLI::App& app);
+#endif
+
 }  // namespace marionette::cli

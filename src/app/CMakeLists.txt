@@ -1,0 +1,39 @@
+# The interactive viewer: GLFW window, Dear ImGui panels, input mapping. Thin: it draws with
+# src/render and deforms with src/core; it holds no skinning logic of its own.
+
+# The viewer's state and rules without GL or a window, so tests need no display.
+add_library(marionette_app_model STATIC
+  viewer_document.cpp
+  joint_selection.cpp
+  key_bindings.cpp
+  directory_listing.cpp
+)
+target_link_libraries(marionette_app_model PUBLIC marionette_core)
+
+if(NOT TARGET marionette_render)
+  message(STATUS "viewer: src/render is not built, so the window is not either")
+  return()
+endif()
+
+pkg_check_modules(VIEWER_IMGUI REQUIRED IMPORTED_TARGET imgui stb)
+pkg_check_modules(VIEWER_GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(VIEWER_EPOXY REQUIRED IMPORTED_TARGET epoxy)
+
+# Debian ships ImGui's platform and GL backends as sources to compile into the program.
+set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
+set(IMGUI_BACKEND_SOURCES ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
+set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")  # not our code to fix
+
+add_library(marionette_app STATIC
+  gl_window.cpp
+  imgui_layer.cpp
+  file_dialog.cpp
+  auto_weights_job.cpp
+  viewer_app.cpp
+  viewer_panels.cpp
+  ui_probe.cpp
+  ${IMGUI_BACKEND_SOURCES}
+)
+target_include_directories(marionette_app PRIVATE /usr/include/imgui/backends)
+target_link_libraries(marionette_app PUBLIC marionette_app_model marionette_render
+                      PkgConfig::VIEWER_IMGUI PkgConfig::VIEWER_GLFW PkgConfig::VIEWER_EPOXY)

@@ -1,0 +1,51 @@
+// Computing automatic (bone heat) weights off the UI thread, so the window stays responsive
+// and shows progress. One job at a time; a job whose character has since been replaced is
+// simply discarded by the caller (the result names the character it was computed for).
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/character.hpp"
+
+namespace marionette::app {
+
+struct AutoWeightsResult {
+    CharacterPtr character;           // what the weights were computed for
+    SkinWeights weights;              // valid when error is empty
+    std::vector<std::string> notes;   // what bone heat did about an imperfect mesh
+    std::string error;
+    double seconds = 0.0;
+};
+
+class AutoWeightsJob {
+public:
+    AutoWeightsJob() = default;
+    ~AutoWeightsJob();  // cancels a running job and waits for it
+    AutoWeightsJob(const AutoWeightsJob&) = delete;
+    AutoWeightsJob& operator=(const AutoWeightsJob&) = delete;
+
+    // Starts computing weights for `character`'s skeleton and bind mesh; ignored while a job runs.
+    void start(CharacterPtr character);
+    bool running() const { return running_; }
+    float progress() const { return progress_; }
+    // The finished job's result, once.
+    std::optional<AutoWeightsResult> takeResult();
+
+private:
+    void join();
+
+    std::thread thread_;
+    std::atomic<bool> running_{false};
+    std::atomic<bool> cancel_{false};
+    std::atomic<float> progress_{0.0f};
+    std::mutex mutex_;
+    std::optional<AutoWeightsResult> result_;
+};
+
+}  // namespace marionette::app

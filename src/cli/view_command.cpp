@@ -1,0 +1,71 @@
+// `marionette view [MODEL]` and the bare form `marionette [MODEL]` (the assignment's
+// `a2 data/Model1`): open the interactive viewer. With no MODEL, the built-in humanoid.
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+#include "app/gl_window.hpp"
+#include "app/viewer.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+
+namespace marionette::cli {
+
+namespace {
+
+struct ViewArgs {
+    ModelOptions model;
+    std::string pose;
+    std::string size = "1280x800";
+};
+
+void parseSize(const std::string& text, int& width, int& height) {
+    char x = 0;
+    char rest = 0;
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
+        width < 200 || height < 150 || width > 16384 || height > 16384)
+        throw std::invalid_argument("--size " + text + ": expected WxH, e.g. 1280x800 (at least 200x150)");
+}
+
+void runView(const ViewArgs& args) {
+    app::ViewerOptions options;
+    parseSize(args.size, options.width, options.height);
+    options.posePath = args.pose;
+    const ModelSource source = args.model.source();
+    options.sourceLabel = source.describe();
+    // Load before opening a window: a bad file is a `file:line: what` on stderr and exit 1.
+    const CharacterPtr character = args.model.load();
+    for (const auto& w : character->warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    try {
+        app::runViewer(character, options);
+    } catch (const app::NoDisplayError& e) {
+        throw std::runtime_error(std::string("view: ") + e.what() +
+                                 "\nThere is no display to show the viewer on. To get a picture without one, use\n"
+                                 "    marionette render MODEL -o picture.png     (see marionette render --help)");
+    }
+}
+
+void addViewOptions(CLI::App& cmd, ViewArgs& args) {
+    args.model.add(cmd, false);
+    cmd.add_option("--pose,-p", args.pose, "Start from this pose file (one 'rx ry rz' line per joint, radians)");
+    cmd.add_option("--size", args.size, "Window size WxH")->capture_default_str();
+}
+
+}  // namespace
+
+void addViewerCommands(CLI::App& app) {
+    auto viewArgs = std::make_shared<ViewArgs>();
+    auto* view = app.add_subcommand("view", "Open the viewer: pose the character with sliders, orbit with the mouse");
+    addViewOptions(*view, *viewArgs);
+    view->final_callback([viewArgs] { runView(*viewArgs); });
+
+    // The bare form: MODEL and the view options on the top level, used when no subcommand is given.
+    auto bareArgs = std::make_shared<ViewArgs>();
+    addViewOptions(app, *bareArgs);
+    app.final_callback([&app, bareArgs] {
+        if (app.get_subcommands().empty()) runView(*bareArgs);
+    });
+}
+
+}  // namespace marionette::cli
