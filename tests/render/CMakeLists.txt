@@ -12,7 +12,14 @@ add_executable(render_tests
 )
 target_link_libraries(render_tests PRIVATE marionette_render GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
-gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+if(MARIONETTE_SANITIZE)
+  # Mesa's llvmpipe leaves 112 bytes per context behind in code LeakSanitizer cannot name
+  # (an unloaded driver module): keep AddressSanitizer's checks, skip its leak report here.
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+else()
+  gtest_discover_tests(render_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # `marionette render` end to end: runs the real binary.
 add_test(NAME render_cli_end_to_end
