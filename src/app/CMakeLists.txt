@@ -7,6 +7,7 @@ add_library(marionette_app_model STATIC
   joint_selection.cpp
   key_bindings.cpp
   directory_listing.cpp
+  auto_weights_job.cpp
 )
 target_link_libraries(marionette_app_model PUBLIC marionette_core)
 
@@ -28,7 +29,6 @@ add_library(marionette_app STATIC
   gl_window.cpp
   imgui_layer.cpp
   file_dialog.cpp
-  auto_weights_job.cpp
   viewer_app.cpp
   viewer_panels.cpp
   ui_probe.cpp

@@ -276,7 +276,7 @@ void ViewerApp::collectAutoWeights() {
         setStatus("automatic weights: " + result->error, true);
         return;
     }
-    if (result->character.get() != &doc_.character()) return;  // the model changed meanwhile
+    if (result->character != doc_.characterPtr()) return;  // the model changed meanwhile
     const WeightAgreement agreement = compareWeights(doc_.character().weights, result->weights);
     doc_.setAutomaticWeights(std::move(result->weights), std::move(result->notes));
     doc_.setComparison(Comparison::WeightSources);

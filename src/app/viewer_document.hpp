@@ -35,6 +35,7 @@ public:
     ViewerDocument(CharacterPtr character, std::string sourceLabel);
 
     const Character& character() const { return *file_; }
+    const CharacterPtr& characterPtr() const { return file_; }
     const std::string& sourceLabel() const { return sourceLabel_; }
 
     // Loads a model and, only when that succeeds, replaces the current one (pose reset).

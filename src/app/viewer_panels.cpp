@@ -137,7 +137,7 @@ void ViewerApp::drawMenuBar() {
         }
         ImGui::Separator();
         if (ImGui::MenuItem("Compute automatic weights (bone heat)", nullptr, false, !weightsJob_.running()))
-            weightsJob_.start(std::make_shared<const Character>(doc_.character()));
+            weightsJob_.start(doc_.characterPtr());
         const bool cmp = doc_.comparison() == Comparison::WeightSources;
         if (ImGui::MenuItem("Compare: file | automatic", nullptr, cmp, doc_.hasAutomaticWeights()))
             doc_.setComparison(cmp ? Comparison::None : Comparison::WeightSources);
@@ -239,7 +239,7 @@ void ViewerApp::drawWeightsSection() {
     if (weightsJob_.running()) {
         ImGui::ProgressBar(weightsJob_.progress(), ImVec2(-1, 0), "computing bone heat weights");
     } else if (ImGui::Button("Compute automatic weights")) {
-        weightsJob_.start(std::make_shared<const Character>(doc_.character()));
+        weightsJob_.start(doc_.characterPtr());
     }
     if (doc_.hasAutomaticWeights()) {
         int source = doc_.weightSource() == WeightSource::Automatic ? 1 : 0;

@@ -5,6 +5,7 @@ add_executable(app_tests
   joint_selection_test.cpp
   key_bindings_test.cpp
   directory_listing_test.cpp
+  auto_weights_job_test.cpp
 )
 target_link_libraries(app_tests PRIVATE marionette_app_model GTest::gtest_main)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60)
