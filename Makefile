@@ -35,13 +35,17 @@ test: deps-test $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Mesa unloads its driver at exit, which hides the driver's own allocations from
+# LeakSanitizer as "leaks" in an unknown module; preloading it keeps it mapped to the end.
+MESA_DRIVER := $(wildcard /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so)
+
 $(ASAN_BUILD)/build.ninja:
 	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMARIONETTE_SANITIZE=ON $(CMAKE_FLAGS)
 
 test-asan: deps-asan $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
-	cd $(ASAN_BUILD) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	cd $(ASAN_BUILD) && LD_PRELOAD=$(MESA_DRIVER) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
 
 # The libFuzzer targets (fuzz/): builds them, then runs each for FUZZ_SECONDS, seeded with
 # fuzz/corpus, the regression corpus and the course files (see fuzz/run.sh, docs/robustness.md).
