@@ -24,6 +24,11 @@ pkg_check_modules(VIEWER_EPOXY REQUIRED IMPORTED_TARGET epoxy)
 set(IMGUI_BACKENDS_DIR /usr/share/doc/libimgui-dev/examples/backends)
 set(IMGUI_BACKEND_SOURCES ${IMGUI_BACKENDS_DIR}/imgui_impl_glfw.cpp ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp)
 set_source_files_properties(${IMGUI_BACKEND_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")  # not our code to fix
+# ImGui 1.86's bundled GL loader (imgui_impl_opengl3_loader.h) writes past its own table
+# (UBSan: index 53 out of bounds for GL3WglProc[53]); load GL through libepoxy, as the
+# rest of the program does, instead.
+set_property(SOURCE ${IMGUI_BACKENDS_DIR}/imgui_impl_opengl3.cpp APPEND PROPERTY
+             COMPILE_OPTIONS -DIMGUI_IMPL_OPENGL_LOADER_CUSTOM -include epoxy/gl.h)
 
 add_library(marionette_app STATIC
   gl_window.cpp
