@@ -3,6 +3,7 @@
 #include <cassert>
 
 #include "core/pose/forward_kinematics.hpp"
+#include "core/psd/pose_space_deformer.hpp"
 
 namespace marionette {
 
@@ -14,6 +15,12 @@ Instance::Instance(CharacterPtr character, std::string name_)
 void Instance::setPose(const Pose& pose) {
     assert(pose.size() == character_->skeleton.size());
     pose_ = pose;
+    ++revision_;
+}
+
+void Instance::setCorrectives(std::shared_ptr<const PoseSpaceDeformer> correctives) {
+    assert(!correctives || &correctives->character() == character_.get());
+    correctives_ = std::move(correctives);
     ++revision_;
 }
 
@@ -48,7 +55,13 @@ Instance::Skinned& Instance::skinned(const SkinningMethod& m, bool withNormals) 
         entry->withNormals = entry->withNormals || withNormals;
         entry->positions.resize(character_->mesh.positions.size());
         entry->normals.resize(entry->withNormals ? entry->positions.size() : 0);
-        m.skin({*character_, skinTransforms(), {}}, {entry->positions, entry->normals}, {});
+        std::span<const Vec3> rest;
+        thread_local std::vector<Vec3> corrected;
+        if (correctives_) {
+            correctives_->correctedRest(m, pose_, corrected);
+            rest = corrected;
+        }
+        m.skin({*character_, skinTransforms(), rest}, {entry->positions, entry->normals}, {});
         entry->revision = revision_;
     }
     return *entry;

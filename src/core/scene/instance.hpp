@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@
 #include "core/skinning/skinning_method.hpp"
 
 namespace marionette {
+
+class PoseSpaceDeformer;  // core/psd/pose_space_deformer.hpp
 
 // What animates an instance, if anything: its clip, sampled at (scene time - timeOffset)
 // into its pose by whoever plays the scene (the viewer's timeline, `render` to video).
@@ -48,8 +51,14 @@ public:
     // The assignment's setJointTransform: sets joint j's rotation to R = Rz(rz)*Ry(ry)*Rx(rx)
     // on top of its rest rotation; its translation and scale stay.
     void setJointTransform(int joint, float rx, float ry, float rz);
-    // Changes with every change of the pose: a cheap way to tell whether it moved.
+    // Changes with every change of the pose (or of the correctives): a cheap way to tell
+    // whether the skinned mesh moved.
     std::uint64_t poseRevision() const { return revision_; }
+
+    // Pose-space correctives (core/psd), applied on top of whichever method skins: the
+    // rest mesh is corrected for the pose first. Null: none.
+    const std::shared_ptr<const PoseSpaceDeformer>& correctives() const { return correctives_; }
+    void setCorrectives(std::shared_ptr<const PoseSpaceDeformer> correctives);
 
     // Joint-to-world T_j in the character's space (placement not applied).
     const AffineList& jointWorld() const;
@@ -80,6 +89,7 @@ private:
     Skinned& skinned(const SkinningMethod& m, bool withNormals) const;
 
     CharacterPtr character_;
+    std::shared_ptr<const PoseSpaceDeformer> correctives_;
     Pose pose_;
     std::uint64_t revision_ = 1;
 

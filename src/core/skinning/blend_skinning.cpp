@@ -4,15 +4,16 @@
 
 namespace marionette {
 
-void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options) {
+void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options,
+                   std::span<const float> centers) {
     const auto packed = packedSkin(in.character);
     if (in.restPositions.empty() || in.restPositions.data() == in.character.mesh.positions.data()) {
-        skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options);
+        skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options, {}, centers);
         return;
     }
     thread_local std::vector<float> rest;  // reused: no allocation per frame once warm
     packed->packPositions(in.restPositions, rest);
-    skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options, rest);
+    skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options, rest, centers);
 }
 
 }  // namespace marionette

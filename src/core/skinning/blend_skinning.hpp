@@ -1,4 +1,4 @@
-// The deformer shared by the kernel-backed methods (LBS, DQS): the character's cached
+// The deformer shared by the kernel-backed methods (LBS, DQS, CoR): the character's cached
 // PackedSkin through skinPacked, with replacement rest positions packed on the fly.
 #pragma once
 
@@ -6,6 +6,8 @@
 
 namespace marionette {
 
-void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options);
+// centers: CoR's per-vertex centers in the packed layout (skinPacked).
+void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options,
+                   std::span<const float> centers = {});
 
 }  // namespace marionette

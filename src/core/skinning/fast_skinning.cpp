@@ -54,14 +54,20 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
     const int joints = static_cast<int>(m.size());
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
-    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : kDqsRows;
+    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : blend == BlendKind::DualQuaternion ? kDqsRows : kCorRows;
     table.assign(static_cast<std::size_t>(rows) * stride, 0.0f);
     for (int j = 0; j < joints; ++j) {
-        if (blend == BlendKind::LinearBlend) {
+        if (blend != BlendKind::DualQuaternion) {
             const float* col = m[j].matrix().data();  // column-major 4x4
             for (int c = 0; c < 4; ++c)
                 for (int r = 0; r < 3; ++r) table[static_cast<std::size_t>(c * 3 + r) * stride + j] = col[c * 4 + r];
-        } else {
+        }
+        if (blend == BlendKind::CenterOfRotation) {
+            // The rotation of M_j's rigid part, as DQS takes it (scale dropped).
+            const Quat q = dualQuatFromTransform(m[j]).real;
+            const float e[4] = {q.w(), q.x(), q.y(), q.z()};
+            for (int r = 0; r < 4; ++r) table[static_cast<std::size_t>(kLbsRows + r) * stride + j] = e[r];
+        } else if (blend == BlendKind::DualQuaternion) {
             const DualQuat dq = dualQuatFromTransform(m[j]);
             const float e[8] = {dq.real.w(), dq.real.x(), dq.real.y(), dq.real.z(),
                                 dq.dual.w(), dq.dual.x(), dq.dual.y(), dq.dual.z()};
@@ -77,7 +83,7 @@ constexpr std::size_t kBlocksPerTask = 128;
 
 void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affine> skinTransforms,
                 std::span<Vec3> positions, std::span<Vec3> normals, const SkinOptions& options,
-                std::span<const float> restPositions) {
+                std::span<const float> restPositions, std::span<const float> centers) {
     const auto vertices = static_cast<std::size_t>(packed.vertexCount());
     if (static_cast<int>(skinTransforms.size()) < packed.requiredJoints())
         throw std::invalid_argument("skin: " + std::to_string(skinTransforms.size()) + " joint transforms, the weights use " +
@@ -90,17 +96,22 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
         throw std::invalid_argument("skin: normals asked of a positions-only PackedSkin");
     if (!restPositions.empty() && restPositions.size() != packed.positions().size())
         throw std::invalid_argument("skin: replacement rest positions are not in the packed layout");
+    if (blend == BlendKind::CenterOfRotation && centers.size() != packed.positions().size())
+        throw std::invalid_argument("skin: centers of rotation are missing or not in the packed layout");
     if (vertices == 0) return;
 
     thread_local std::vector<float> table;
     KernelArgs a;
     fillJointTable(blend, skinTransforms, table, a.tableStride);
-    a.method = blend == BlendKind::LinearBlend ? KernelMethod::LinearBlend : KernelMethod::DualQuaternion;
+    a.method = blend == BlendKind::LinearBlend      ? KernelMethod::LinearBlend
+               : blend == BlendKind::DualQuaternion ? KernelMethod::DualQuaternion
+                                                    : KernelMethod::CenterOfRotation;
     a.blockRow = packed.blockRows().data();
     a.joints = packed.joints().data();
     a.weights = packed.weights().data();
     a.bindPositions = restPositions.empty() ? packed.positions().data() : restPositions.data();
     a.bindNormals = normals.empty() ? nullptr : packed.normals().data();
+    a.centers = blend == BlendKind::CenterOfRotation ? centers.data() : nullptr;
     a.table = table.data();
     a.jointCount = static_cast<int>(skinTransforms.size());
     a.vertexCount = vertices;

@@ -26,8 +26,9 @@ namespace marionette {
 
 // The blends the kernels implement.
 enum class BlendKind {
-    LinearBlend,     // v' = (sum_j w_j M_j) v
-    DualQuaternion,  // Kavan et al. 2007: blend unit dual quaternions, normalize, apply
+    LinearBlend,       // v' = (sum_j w_j M_j) v
+    DualQuaternion,    // Kavan et al. 2007: blend unit dual quaternions, normalize, apply
+    CenterOfRotation,  // Le and Hodgins 2016: v' = R (v - p*) + (sum_j w_j M_j) p*, R the blended quaternion
 };
 
 // The SIMD instruction sets the kernels are built for. All are compiled into every build;
@@ -47,8 +48,10 @@ struct SkinOptions {
 // entries, an output span's size is not the vertex count, or normals are asked of a skin
 // without them. restPositions, when given, replaces the packed rest positions: the same
 // layout (PackedSkin::packPositions), for a deformer that corrects the rest shape first.
+// centers: CenterOfRotation's per-vertex centers p* in that layout too (cor_centers.hpp);
+// required for it (std::invalid_argument otherwise), ignored by the other blends.
 void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affine> skinTransforms,
                 std::span<Vec3> positions, std::span<Vec3> normals = {}, const SkinOptions& options = {},
-                std::span<const float> restPositions = {});
+                std::span<const float> restPositions = {}, std::span<const float> centers = {});
 
 }  // namespace marionette

@@ -6,11 +6,15 @@ namespace marionette {
 
 extern const SkinningMethod kLinearBlendSkinning;     // linear_blend_method.cpp
 extern const SkinningMethod kDualQuaternionSkinning;  // dual_quaternion_method.cpp
+extern const SkinningMethod kCenterOfRotationSkinning;  // cor_method.cpp
+extern const SkinningMethod kDeltaMushSkinning;  // mush_method.cpp
 
 namespace {
 const SkinningMethod* const kMethods[] = {
     &kLinearBlendSkinning,
     &kDualQuaternionSkinning,
+    &kCenterOfRotationSkinning,
+    &kDeltaMushSkinning,
 };
 }  // namespace
 

@@ -15,4 +15,13 @@ target_sources(marionette_core PRIVATE
   skinning/kernels/kernels_avx2.cpp
   skinning/kernels/kernels_avx512.cpp
   skinning/random_rig.cpp
+  skinning/cor_method.cpp
+  skinning/cor_centers.cpp
+  skinning/mush_method.cpp
+  skinning/delta_mush.cpp
+  skinning/tube_rig.cpp
 )
+# The CoR precomputation's inner loop is a reduction with a clamp: let OpenMP's simd pragma
+# vectorize the reduction (no OpenMP runtime is linked; -fopenmp-simd only honors the
+# pragma), and -fno-trapping-math the clamp (nothing here relies on floating-point traps).
+set_source_files_properties(skinning/cor_centers.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")

@@ -20,11 +20,13 @@ inline constexpr int kBlock = 16;
 // entries (one per joint, padded with zeros to a multiple of kBlock):
 //   LBS: 12 rows, the 3x4 matrix M_j = T_j * B_j^-1 column by column
 //        (m00 m10 m20, m01 m11 m21, m02 m12 m22, t0 t1 t2);
-//   DQS: 8 rows, the unit dual quaternion (real w x y z, dual w x y z).
+//   DQS: 8 rows, the unit dual quaternion (real w x y z, dual w x y z);
+//   CoR: 16 rows, LBS's 12 and then the unit quaternion of M_j's rotation (w x y z).
 inline constexpr int kLbsRows = 12;
 inline constexpr int kDqsRows = 8;
+inline constexpr int kCorRows = 16;
 
-enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion };
+enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion, CenterOfRotation };
 
 struct KernelArgs {
     KernelMethod method = KernelMethod::LinearBlend;
@@ -36,6 +38,8 @@ struct KernelArgs {
     // Bind positions (and normals) per block: x row, y row, z row.
     const float* bindPositions = nullptr;
     const float* bindNormals = nullptr;  // nullptr: positions only
+    // CoR only: each vertex's center of rotation, in the same layout as bindPositions.
+    const float* centers = nullptr;
     const float* table = nullptr;
     int tableStride = 0;
     int jointCount = 0;

@@ -1,0 +1,89 @@
+// Pose-space deformation (Lewis, Cordner and Fong, SIGGRAPH 2000): sculpted corrections
+// of any skinning method, interpolated over pose space.
+//
+// An example is a pose and the mesh the character should have in it. Its correction is
+// stored in the pre-skinning (rest) space: the target pulled back through the base method's
+// per-vertex transform, so that skinning rest + correction in that pose gives the target.
+// Every method of the table is affine in its rest positions per vertex (LBS: the blended
+// matrix; DQS and CoR: a rigid transform; delta mush: the smoothed frames), so the pull-back
+// is exact: that transform is measured by skinning the rest mesh shifted along x, y and z,
+// and a second pass removes what rounding left.
+//
+// Corrections are blended with Gaussian radial basis functions over the rotations of the
+// pose-space joints (each joint's rotation relative to its rest, as a rotation vector):
+// the rest pose is a center with no correction and each example is a center with its own,
+// so each example pose reproduces its target exactly, the rest pose gets no correction,
+// poses in between blend smoothly and poses far from all of them fall back to the base
+// method. The kernel's width is the mean distance from each center to its nearest other.
+//
+// The result feeds any method through SkinningInputs::restPositions.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/pose/pose.hpp"
+#include "core/rig/character.hpp"
+#include "core/skinning/skinning_method.hpp"
+
+namespace marionette {
+
+struct PsdExample {
+    Pose pose;
+    std::vector<Vec3> target;  // one per vertex, in the rest mesh's order
+    std::string source;        // for messages: "arm.psd" or "sculpted example 2"
+    int line = 0;              // its line in `source` (0: none)
+};
+
+class PoseSpaceDeformer {
+public:
+    // joints: the joints whose rotations span pose space; empty picks the joints whose
+    // rotations differ among the examples and the rest pose. Throws InputError (naming an
+    // example's source and line) for a target of the wrong size, an example at the rest
+    // pose (which gets no correction) and two examples at the same point of pose space.
+    PoseSpaceDeformer(CharacterPtr character, std::vector<PsdExample> examples, std::vector<int> joints = {});
+
+    const Character& character() const { return *character_; }
+    const CharacterPtr& characterPtr() const { return character_; }
+    const std::vector<PsdExample>& examples() const { return examples_; }
+    const std::vector<int>& joints() const { return joints_; }
+    double kernelWidth() const { return width_; }
+
+    // How much of each example's correction `pose` gets (one weight per example).
+    void exampleWeights(const Pose& pose, std::vector<double>& out) const;
+    // The rest mesh corrected for `pose`, for skinning with `method`.
+    void correctedRest(const SkinningMethod& method, const Pose& pose, std::vector<Vec3>& out) const;
+
+    // The examples' corrections under a method (computed on first use), sparse: only the
+    // vertices some example moves.
+    struct Corrections {
+        std::vector<std::uint32_t> vertices;
+        std::vector<Vec3> deltas;  // vertices.size() x examples, vertex by vertex
+        int unreachable = 0;       // vertices whose transform is singular somewhere (corrected in the least-squares sense)
+    };
+    const Corrections& corrections(const SkinningMethod& method) const;
+
+private:
+    Eigen::VectorXd features(const Pose& pose) const;
+
+    CharacterPtr character_;
+    std::vector<PsdExample> examples_;
+    std::vector<int> joints_;
+    std::vector<Eigen::VectorXd> centers_;  // the rest pose first, then each example
+    Eigen::MatrixXd cardinal_;              // row c: center c's kernel value -> each example's weight
+    double width_ = 1;
+
+    mutable std::mutex mutex_;
+    mutable std::map<const SkinningMethod*, std::unique_ptr<Corrections>> corrections_;
+};
+
+using PoseSpaceDeformerPtr = std::shared_ptr<const PoseSpaceDeformer>;
+
+// A .psd file's examples for `character` (psd_file.hpp): reads the poses and target meshes.
+// Throws InputError naming the file and line.
+PoseSpaceDeformerPtr loadPoseSpaceDeformer(const std::string& path, CharacterPtr character);
+
+}  // namespace marionette

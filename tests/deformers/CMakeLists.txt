@@ -1,0 +1,11 @@
+# The deformers beyond LBS and DQS (issue 14): optimized centers of rotation, delta mush,
+# pose-space deformation, the artifact metrics, and the commands that show them.
+marionette_add_gtest(deformers_tests
+  SOURCES
+    cor_test.cpp
+    delta_mush_test.cpp
+    psd_test.cpp
+    metrics_test.cpp
+    artifacts_test.cpp
+  LIBS marionette_core)
+

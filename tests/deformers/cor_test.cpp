@@ -1,0 +1,267 @@
+// Optimized centers of rotation: the precomputation against a plain O(vertices x triangles)
+// evaluation of the paper's formula, and the kernel (each SIMD level, with and without
+// normals, one and several threads) against a double-precision reference.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/pose/forward_kinematics.hpp"
+#include "core/skinning/cor_centers.hpp"
+#include "core/skinning/fast_skinning.hpp"
+#include "core/skinning/random_rig.hpp"
+#include "core/skinning/tube_rig.hpp"
+#include "test_support.hpp"
+
+using namespace marionette;
+
+namespace {
+
+using Vec3d = Eigen::Vector3d;
+
+// The paper's s(w_p, w_v), straight from its definition, over all ordered pairs j != k.
+double similarity(const std::vector<double>& p, const std::vector<double>& v, double sigma) {
+    double s = 0;
+    for (std::size_t j = 0; j < p.size(); ++j)
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            if (j == k) continue;
+            const double d = p[j] * v[k] - p[k] * v[j];
+            s += p[j] * p[k] * v[j] * v[k] * std::exp(-d * d / (sigma * sigma));
+        }
+    return s;
+}
+
+std::vector<double> denseRow(const SkinWeights& w, int v, int joints) {
+    std::vector<double> row(joints, 0.0);
+    for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) row[w.joints[i]] = w.weights[i];
+    return row;
+}
+
+// Centers by brute force: every vertex against every triangle. nullopt: no center.
+std::vector<std::optional<Vec3d>> bruteForceCenters(const Mesh& mesh, const SkinWeights& w, int joints) {
+    std::vector<std::optional<Vec3d>> out;
+    for (int i = 0; i < mesh.vertexCount(); ++i) {
+        const auto wi = denseRow(w, i, joints);
+        Vec3d num = Vec3d::Zero();
+        double den = 0;
+        for (const Triangle& t : mesh.triangles) {
+            std::vector<double> wt(joints, 0.0);
+            Vec3d c = Vec3d::Zero();
+            for (std::uint32_t v : t) {
+                const auto r = denseRow(w, int(v), joints);
+                for (int j = 0; j < joints; ++j) wt[j] += r[j] / 3.0;
+                c += mesh.positions[v].cast<double>() / 3.0;
+            }
+            const Vec3d a = mesh.positions[t[0]].cast<double>(), b = mesh.positions[t[1]].cast<double>(),
+                        cc = mesh.positions[t[2]].cast<double>();
+            const double area = 0.5 * (b - a).cross(cc - a).norm();
+            const double s = similarity(wi, wt, 0.1);
+            num += s * area * c;
+            den += s * area;
+        }
+        if (den > 0) out.emplace_back(num / den);
+        else out.emplace_back(std::nullopt);
+    }
+    return out;
+}
+
+// A small closed surface with tangled weights: a tube rig's mesh with random rows of 1 to 4
+// joints out of 6.
+CharacterPtr tangledBlob() {
+    TubeRigSpec spec;
+    spec.rings = 6;
+    spec.sides = 7;
+    auto c = std::make_shared<Character>(*makeTubeRig(spec));
+    std::mt19937 rng(3);
+    c->weights = {};
+    for (int v = 0; v < c->mesh.vertexCount(); ++v) {
+        std::vector<std::pair<std::uint32_t, float>> row;
+        const int count = 1 + int(rng() % 4);
+        for (int k = 0; k < count; ++k) row.emplace_back(std::uint32_t(rng() % 6), 0.1f + float(rng() % 100) / 100.0f);
+        std::sort(row.begin(), row.end());
+        row.erase(std::unique(row.begin(), row.end(), [](auto& a, auto& b) { return a.first == b.first; }), row.end());
+        c->weights.addRow(row);
+    }
+    normalizeRows(c->weights, 0);
+    return c;
+}
+
+void expectCentersMatchBruteForce(const Character& c, int joints) {
+    const CorCenters fast = computeCorCenters(c.mesh, c.weights);
+    const auto slow = bruteForceCenters(c.mesh, c.weights, joints);
+    ASSERT_EQ(fast.centers.size(), slow.size());
+    const double size = 2.0 * boundsOf(c.mesh.positions).radius();
+    int fallbacks = 0;
+    for (std::size_t v = 0; v < slow.size(); ++v) {
+        if (!slow[v]) {
+            EXPECT_TRUE(fast.fallback[v]) << v;
+            EXPECT_EQ(fast.centers[v], c.mesh.positions[v]) << "a fallback's center is the vertex itself";
+        } else if (!fast.fallback[v]) {
+            EXPECT_LE((fast.centers[v].cast<double>() - *slow[v]).norm(), 1e-5 * size) << v;
+        }
+        fallbacks += fast.fallback[v];
+    }
+    EXPECT_EQ(fast.fallbackCount, fallbacks);
+}
+
+// v' = R (v - p*) + LBS(p*), R the normalized blend of quaternions sign-aligned to the
+// heaviest influence's (the lowest joint among equal weights), in double.
+void corReference(const std::vector<Vec3>& p, const std::vector<Vec3>& n, const std::vector<Vec3>& centers,
+                  const SkinWeights& w, const AffineList& m, std::vector<Vec3d>& positions, std::vector<Vec3d>& normals) {
+    positions.clear();
+    normals.clear();
+    for (int v = 0; v < w.vertexCount(); ++v) {
+        auto pivot = w.offsets[v];
+        for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i)
+            if (w.weights[i] > w.weights[pivot]) pivot = i;
+        auto rotationOf = [&](std::uint32_t j) {
+            Eigen::Matrix3d r = m[j].linear().cast<double>();
+            for (int col = 0; col < 3; ++col) r.col(col).normalize();
+            return Eigen::Quaterniond(r).normalized();
+        };
+        Eigen::Vector4d q = Eigen::Vector4d::Zero();
+        Eigen::Affine3d lbs;
+        lbs.matrix().setZero();
+        for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) {
+            const Eigen::Quaterniond qj = rotationOf(w.joints[i]);
+            const double sign = qj.coeffs().dot(rotationOf(w.joints[pivot]).coeffs()) < 0 ? -1.0 : 1.0;
+            q += sign * w.weights[i] * qj.coeffs();
+            lbs.matrix() += double(w.weights[i]) * m[w.joints[i]].matrix().cast<double>();
+        }
+        Eigen::Quaterniond r;
+        r.coeffs() = q / q.norm();
+        const Vec3d c = centers[v].cast<double>();
+        const Vec3d lbsC = lbs.linear() * c + lbs.translation();
+        positions.push_back(r * (p[v].cast<double>() - c) + lbsC);
+        normals.push_back(r * n[v].cast<double>().normalized());
+    }
+}
+
+void expectKernelMatches(const std::string& name, const std::vector<Vec3>& p, const std::vector<Vec3>& n,
+                         const std::vector<Vec3>& centers, const SkinWeights& w, const AffineList& m) {
+    std::vector<Vec3d> refP, refN;
+    corReference(p, n, centers, w, m, refP, refN);
+    const PackedSkin packed(p, n, w);
+    std::vector<float> packedCenters;
+    packed.packPositions(centers, packedCenters);
+    ThreadPool pool(3);
+    for (SimdLevel level : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512}) {
+        if (!simdLevelSupported(level)) continue;
+        for (int threads : {1, 3}) {
+            SkinOptions opt;
+            opt.pool = &pool;
+            opt.maxThreads = threads;
+            opt.simd = level;
+            std::vector<Vec3> pos(p.size()), nor(p.size()), posOnly(p.size());
+            skinPacked(packed, BlendKind::CenterOfRotation, m, pos, nor, opt, {}, packedCenters);
+            skinPacked(packed, BlendKind::CenterOfRotation, m, posOnly, {}, opt, {}, packedCenters);
+            double worst = 0, worstNormal = 0;
+            for (std::size_t v = 0; v < p.size(); ++v) {
+                worst = std::max({worst, (pos[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff(),
+                                  (posOnly[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff()});
+                worstNormal = std::max(worstNormal, (nor[v].cast<double>() - refN[v]).cwiseAbs().maxCoeff());
+            }
+            EXPECT_LE(worst, 1e-5) << name << " " << simdLevelName(level) << " " << threads << " threads";
+            EXPECT_LE(worstNormal, 1e-5) << name << " " << simdLevelName(level) << " normals";
+        }
+    }
+}
+
+}  // namespace
+
+TEST(CorCenters, MatchTheFormulaOnATubeRig) {
+    TubeRigSpec spec;
+    spec.rings = 10;
+    spec.sides = 8;
+    expectCentersMatchBruteForce(*makeTubeRig(spec), 3);
+}
+
+TEST(CorCenters, MatchTheFormulaWithTangledWeights) { expectCentersMatchBruteForce(*tangledBlob(), 6); }
+
+TEST(CorCenters, BlendedVerticesTurnAboutTheBoneAxis) {
+    // A tube's ring shares its weights with the whole ring: its center lies on the tube's
+    // axis; near a joint, where the weights change fast along the tube, at the ring's own
+    // position along it.
+    TubeRigSpec spec;
+    spec.influences = 2;
+    const CharacterPtr c = makeTubeRig(spec);
+    const CorCenters cor = computeCorCenters(c->mesh, c->weights);
+    int checked = 0;
+    for (int v = 0; v < c->mesh.vertexCount(); ++v) {
+        if (cor.fallback[v]) continue;
+        EXPECT_LE(std::hypot(cor.centers[v].y(), cor.centers[v].z()), 1e-4f) << v;
+        float least = 1;
+        for (auto i = c->weights.offsets[v]; i < c->weights.offsets[v + 1]; ++i) least = std::min(least, c->weights.weights[i]);
+        if (least > 0.3f) {
+            EXPECT_NEAR(cor.centers[v].x(), c->mesh.positions[v].x(), 0.05f) << v;
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, c->mesh.vertexCount() / 2);
+}
+
+TEST(CorCenters, RigidVerticesFallBackAndAreCounted) {
+    TubeRigSpec spec;
+    spec.influences = 1;  // every vertex moved by one joint: none has a center
+    const CharacterPtr c = makeTubeRig(spec);
+    const CorCenters cor = computeCorCenters(c->mesh, c->weights);
+    EXPECT_EQ(cor.fallbackCount, c->mesh.vertexCount());
+    EXPECT_EQ(cor.singleJointCount, c->mesh.vertexCount());
+    EXPECT_EQ(cor.centers, c->mesh.positions);
+}
+
+TEST(CorCenters, CachedOnTheCharacterWithAPackedCopy) {
+    const CharacterPtr c = makeTubeRig({});
+    const auto a = corData(*c), b = corData(*c);
+    EXPECT_EQ(a.get(), b.get());
+    EXPECT_EQ(a->packedCenters.size(), packedSkin(*c)->positions().size());
+}
+
+TEST(CorKernel, MatchesTheReferenceOnTheCourseModels) {
+    for (int model = 1; model <= 4; ++model) {
+        const CharacterPtr c = loadCourseModel(model);
+        Pose pose = Pose::rest(c->skeleton);
+        for (int j = 0; j < c->skeleton.size(); ++j)
+            setJointEuler(c->skeleton, pose, j, Vec3(0.3f + 0.05f * j, -0.4f + 0.03f * j, 0.7f - 0.06f * j));
+        AffineList world, m;
+        forwardKinematics(c->skeleton, pose, world);
+        skinningTransforms(world, c->inverseBinds, m);
+        std::vector<Vec3> normals;
+        vertexNormals(c->mesh.positions, c->mesh.triangles, normals);
+        expectKernelMatches("Model" + std::to_string(model), c->mesh.positions, normals, corData(*c)->centers.centers,
+                            c->weights, m);
+    }
+}
+
+TEST(CorKernel, MatchesTheReferenceOnRandomRigs) {
+    // Joint counts across every fetch path, vertex counts that leave partial blocks; the
+    // centers are random points (the kernel takes any).
+    const int shapes[][3] = {{1, 1, 1}, {17, 4, 8}, {1001, 8, 17}, {2050, 4, 32}, {999, 13, 33}, {700, 5, 100}, {300, 4, 129}};
+    for (const auto& s : shapes) {
+        const RandomRig rig = makeRandomRig(s[0], s[1], s[2], 11);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<float> unit(-1, 1);
+        std::vector<Vec3> centers(rig.positions.size());
+        for (Vec3& c : centers) c = Vec3(unit(rng), unit(rng), unit(rng));
+        expectKernelMatches("random " + std::to_string(s[0]) + "x" + std::to_string(s[1]) + " J" + std::to_string(s[2]),
+                            rig.positions, rig.normals, centers, rig.weights, rig.skinTransforms);
+    }
+}
+
+TEST(CorKernel, AFallbackVertexFollowsLbs) {
+    // With each vertex's center at the vertex itself, CoR is LBS.
+    const RandomRig rig = makeRandomRig(500, 4, 18, 2);
+    const PackedSkin packed(rig.positions, {}, rig.weights);
+    std::vector<float> centers;
+    packed.packPositions(rig.positions, centers);
+    std::vector<Vec3> cor(500), lbs(500);
+    skinPacked(packed, BlendKind::CenterOfRotation, rig.skinTransforms, cor, {}, {}, {}, centers);
+    skinPacked(packed, BlendKind::LinearBlend, rig.skinTransforms, lbs);
+    for (std::size_t v = 0; v < cor.size(); ++v) ASSERT_LE((cor[v] - lbs[v]).norm(), 1e-5f) << v;
+}
+
+TEST(CorKernel, RejectsMissingCenters) {
+    const RandomRig rig = makeRandomRig(20, 2, 4, 2);
+    const PackedSkin packed(rig.positions, {}, rig.weights);
+    std::vector<Vec3> out(20);
+    EXPECT_THROW(skinPacked(packed, BlendKind::CenterOfRotation, rig.skinTransforms, out), std::invalid_argument);
+}

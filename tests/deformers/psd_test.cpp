@@ -1,0 +1,218 @@
+// Pose-space deformation: the .psd reader's errors, each example's target reproduced
+// under every base method, nothing changed at rest, smooth blending in between, and the
+// instance and file plumbing.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/io/obj/obj_writer.hpp"
+#include "core/io/pose_file.hpp"
+#include "core/pose/forward_kinematics.hpp"
+#include "core/psd/pose_space_deformer.hpp"
+#include "core/psd/psd_file.hpp"
+#include "core/scene/instance.hpp"
+#include "core/skinning/tube_rig.hpp"
+#include "test_support.hpp"
+
+using namespace marionette;
+
+namespace {
+
+const char* const kMethods[] = {"lbs", "dqs", "cor", "mush"};
+
+CharacterPtr arm() {
+    TubeRigSpec spec;
+    spec.rings = 30;
+    spec.sides = 12;
+    return makeTubeRig(spec);
+}
+
+Pose elbow(const Character& c, const Vec3& euler) {
+    Pose pose = Pose::rest(c.skeleton);
+    setJointEuler(c.skeleton, pose, 1, euler);
+    return pose;
+}
+
+std::vector<Vec3> skinned(const Character& c, const SkinningMethod& m, const Pose& pose) {
+    AffineList world, t;
+    forwardKinematics(c.skeleton, pose, world);
+    skinningTransforms(world, c.inverseBinds, t);
+    std::vector<Vec3> out;
+    skinCharacter(m, c, t, out);
+    return out;
+}
+
+// A sculpt: the base method's result in `pose`, with a bump pushed out near the elbow.
+std::vector<Vec3> sculpted(const Character& c, const Pose& pose, float amount) {
+    std::vector<Vec3> target = skinned(c, method("lbs"), pose);
+    for (std::size_t v = 0; v < target.size(); ++v) {
+        const float x = c.mesh.positions[v].x();
+        const Vec3 radial(0, c.mesh.positions[v].y(), c.mesh.positions[v].z());
+        target[v] += amount * std::exp(-(x - 1.0f) * (x - 1.0f) / 0.05f) * radial;
+    }
+    return target;
+}
+
+double maxDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    double m = 0;
+    for (std::size_t v = 0; v < a.size(); ++v) m = std::max(m, double((a[v] - b[v]).norm()));
+    return m;
+}
+
+std::vector<PsdExample> examples(const Character& c) {
+    std::vector<PsdExample> out;
+    const Vec3 poses[] = {{0, 0, 1.2f}, {0, 0, -0.9f}, {1.3f, 0, 0}, {0, 0.8f, 0.6f}};
+    for (int k = 0; k < 4; ++k) {
+        const Pose p = elbow(c, poses[k]);
+        out.push_back({p, sculpted(c, p, 0.4f + 0.1f * k), "test", k + 1});
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(PsdFile, ReadsExamplesAndJointsWithPathsFromItsFolder) {
+    const PsdFile f = parsePsd("# examples\npose a.pose mesh a.obj\n\npose /abs/b.pose mesh ../b.obj  # the bend\njoints lElbow 3\n",
+                               "x.psd", "/data/rig");
+    ASSERT_EQ(f.examples.size(), 2u);
+    EXPECT_EQ(f.examples[0].pose, "/data/rig/a.pose");
+    EXPECT_EQ(f.examples[0].mesh, "/data/rig/a.obj");
+    EXPECT_EQ(f.examples[1].pose, "/abs/b.pose");
+    EXPECT_EQ(f.examples[1].mesh, "/data/b.obj");
+    EXPECT_EQ(f.examples[1].line, 4);
+    EXPECT_EQ(f.joints, (std::vector<std::string>{"lElbow", "3"}));
+    EXPECT_EQ(f.jointsLine, 5);
+    const PsdFile back = parsePsd(formatPsd(f), "y.psd", "");
+    EXPECT_EQ(back.examples[1].mesh, "/data/b.obj");
+    EXPECT_EQ(back.joints, f.joints);
+}
+
+TEST(PsdFile, ErrorsNameTheLine) {
+    expectInputError([] { parsePsd("pose a.pose\n", "x.psd", ""); }, 1, "pose FILE.pose mesh FILE.obj");
+    expectInputError([] { parsePsd("pose a.pose obj a.obj\n", "x.psd", ""); }, 1, "pose FILE.pose mesh FILE.obj");
+    expectInputError([] { parsePsd("pose a.pose mesh a.obj extra\n", "x.psd", ""); }, 1, "5 fields");
+    expectInputError([] { parsePsd("pose a mesh b\nshape c\n", "x.psd", ""); }, 2, "unknown line 'shape'");
+    expectInputError([] { parsePsd("pose a mesh b\njoints\n", "x.psd", ""); }, 2, "at least one joint");
+    expectInputError([] { parsePsd("joints 1\npose a mesh b\njoints 2\n", "x.psd", ""); }, 3, "second 'joints'");
+    expectInputError([] { parsePsd("# nothing\n", "x.psd", ""); }, 0, "no examples");
+}
+
+TEST(PoseSpaceDeformer, ReproducesEachExampleUnderEveryMethod) {
+    const CharacterPtr c = arm();
+    const PoseSpaceDeformer psd(c, examples(*c));
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    for (const char* id : kMethods) {
+        const SkinningMethod& m = method(id);
+        for (const PsdExample& e : psd.examples()) {
+            std::vector<Vec3> rest, out(c->mesh.positions.size());
+            psd.correctedRest(m, e.pose, rest);
+            AffineList world, t;
+            forwardKinematics(c->skeleton, e.pose, world);
+            skinningTransforms(world, c->inverseBinds, t);
+            m.skin({*c, t, rest}, {out, {}}, {});
+            EXPECT_LE(maxDistance(out, e.target), 1e-4 * diagonal) << id << " example " << e.line;
+            EXPECT_GT(maxDistance(skinned(*c, m, e.pose), e.target), 1e-2 * diagonal) << "the sculpt must matter";
+        }
+    }
+}
+
+TEST(PoseSpaceDeformer, ChangesNothingAtRest) {
+    const CharacterPtr c = arm();
+    const PoseSpaceDeformer psd(c, examples(*c));
+    for (const char* id : kMethods) {
+        std::vector<Vec3> rest;
+        psd.correctedRest(method(id), Pose::rest(c->skeleton), rest);
+        EXPECT_LE(maxDistance(rest, c->mesh.positions), 1e-6) << id;
+    }
+    std::vector<double> w;
+    psd.exampleWeights(Pose::rest(c->skeleton), w);
+    for (double x : w) EXPECT_NEAR(x, 0.0, 1e-9);
+}
+
+TEST(PoseSpaceDeformer, BlendsSmoothlyBetweenExamples) {
+    // Along a path from rest to the first example the correction grows without jumps: no
+    // step is far larger than the mean step.
+    const CharacterPtr c = arm();
+    const PoseSpaceDeformer psd(c, examples(*c));
+    std::vector<Vec3> previous = c->mesh.positions, rest;
+    std::vector<double> steps;
+    for (int i = 1; i <= 40; ++i) {
+        psd.correctedRest(method("lbs"), elbow(*c, Vec3(0, 0, 1.2f * i / 40)), rest);
+        steps.push_back(maxDistance(rest, previous));
+        previous = rest;
+    }
+    double mean = 0, largest = 0;
+    for (double s : steps) mean += s / steps.size(), largest = std::max(largest, s);
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LT(largest, 4 * mean);
+    std::vector<double> w;
+    psd.exampleWeights(elbow(*c, Vec3(0, 0, 0.6f)), w);
+    EXPECT_GT(w[0], 0.1);
+    EXPECT_LT(w[0], 0.9);
+}
+
+TEST(PoseSpaceDeformer, PicksTheJointsThatDiffer) {
+    const CharacterPtr c = arm();
+    const PoseSpaceDeformer psd(c, examples(*c));
+    EXPECT_EQ(psd.joints(), std::vector<int>{1});
+    const PoseSpaceDeformer given(c, examples(*c), {1, 2});
+    EXPECT_EQ(given.joints(), (std::vector<int>{1, 2}));
+}
+
+TEST(PoseSpaceDeformer, RejectsBadExamples) {
+    const CharacterPtr c = arm();
+    auto twice = examples(*c);
+    twice[2].pose = twice[0].pose;
+    expectInputError([&] { PoseSpaceDeformer(c, twice); }, 3, "same pose");
+    auto atRest = examples(*c);
+    atRest[1].pose = Pose::rest(c->skeleton);
+    expectInputError([&] { PoseSpaceDeformer(c, atRest); }, 2, "rest pose");
+    auto small = examples(*c);
+    small[3].target.pop_back();
+    expectInputError([&] { PoseSpaceDeformer(c, small); }, 4, "vertices");
+}
+
+TEST(PoseSpaceDeformer, InstancesApplyItOnTopOfTheirMethod) {
+    const CharacterPtr c = arm();
+    auto psd = std::make_shared<const PoseSpaceDeformer>(c, examples(*c));
+    Instance instance(c);
+    instance.setPose(psd->examples()[1].pose);
+    const std::uint64_t before = instance.poseRevision();
+    const std::vector<Vec3> plain = instance.positions();
+    instance.setCorrectives(psd);
+    EXPECT_NE(instance.poseRevision(), before);
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    EXPECT_LE(maxDistance(instance.positions(), psd->examples()[1].target), 1e-4 * diagonal);
+    instance.method = &method("cor");
+    EXPECT_LE(maxDistance(instance.positions(), psd->examples()[1].target), 1e-4 * diagonal);
+    instance.setCorrectives(nullptr);
+    instance.method = &method("lbs");
+    EXPECT_LE(maxDistance(instance.positions(), plain), 1e-7);
+}
+
+TEST(PoseSpaceDeformer, LoadsAPsdFile) {
+    const CharacterPtr c = arm();
+    const auto dir = std::filesystem::temp_directory_path() / ("psd_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir / "examples");
+    const auto ex = examples(*c);
+    std::string text = "# two sculpts\n";
+    for (int k = 0; k < 2; ++k) {
+        const std::string name = "examples/e" + std::to_string(k);
+        writePose((dir / (name + ".pose")).string(), ex[k].pose, c->skeleton);
+        writeObj((dir / (name + ".obj")).string(), ex[k].target, c->mesh.triangles, "sculpt");
+        text += "pose " + name + ".pose mesh " + name + ".obj\n";
+    }
+    std::ofstream((dir / "arm.psd").string()) << text << "joints joint1\n";
+    const PoseSpaceDeformerPtr psd = loadPoseSpaceDeformer((dir / "arm.psd").string(), c);
+    ASSERT_EQ(psd->examples().size(), 2u);
+    EXPECT_EQ(psd->joints(), std::vector<int>{1});
+    EXPECT_LE(maxDistance(psd->examples()[1].target, ex[1].target), 1e-6);
+
+    std::ofstream((dir / "bad.psd").string()) << text << "joints elbow\n";
+    expectInputError([&] { loadPoseSpaceDeformer((dir / "bad.psd").string(), c); }, 4, "no joint 'elbow'");
+    writeObj((dir / "small.obj").string(), std::vector<Vec3>(5, Vec3::Zero()), {}, "too small");
+    std::ofstream((dir / "small.psd").string()) << "pose examples/e0.pose mesh small.obj\n";
+    expectInputError([&] { loadPoseSpaceDeformer((dir / "small.psd").string(), c); }, 1, "has 5 vertices");
+    std::filesystem::remove_all(dir);
+}
