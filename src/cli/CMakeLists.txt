@@ -8,9 +8,17 @@ add_library(marionette_cli_commands STATIC
   bench_command.cpp
   weights_command.cpp
   check_command.cpp
+  psd_option.cpp
+  metrics_command.cpp
+  sweep_command.cpp
+  sweep_plot.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+# `sweep` plots with PLplot (Debian's libplplot-dev) and writes the PNG with stb.
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
+pkg_check_modules(CLI_STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(marionette_cli_commands PRIVATE PkgConfig::PLPLOT PkgConfig::CLI_STB)
 
 add_executable(marionette main.cpp)
 target_link_libraries(marionette PRIVATE marionette_cli_commands)

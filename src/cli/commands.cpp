@@ -14,6 +14,8 @@ const Subcommand kSubcommands[] = {
     {"weights", addWeightsCommand},
     {"check", addCheckCommand},
     {"bench", addBenchCommand},
+    {"metrics", addMetricsCommand},
+    {"sweep", addSweepCommand},
 #ifdef MARIONETTE_HAVE_VIEWER
     {"view", addViewerCommands},
 #endif

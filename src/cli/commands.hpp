@@ -22,6 +22,8 @@ void addJointsCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
+void addMetricsCommand(CLI::App& app);  // artifact metrics per method (metrics_command.cpp)
+void addSweepCommand(CLI::App& app);    // range-of-motion sweep plots (sweep_command.cpp)
 #ifdef MARIONETTE_HAVE_RENDER
 void addRenderCommand(CLI::App& app);  // a picture, offscreen (render_command.cpp)
 #endif

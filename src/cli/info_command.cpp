@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "core/skinning/cor_centers.hpp"
 
 namespace marionette::cli {
 
@@ -48,6 +49,12 @@ void printInfo(const Asset& asset, const Character& c) {
     else minInf = 0, minSum = maxSum = 0.0f;
     std::printf("influences per vertex: min %d, mean %.3f, max %d\n", minInf, meanInf, maxInf);
     std::printf("weight row sums (as in the file): min %.6f, max %.6f\n", minSum, maxSum);
+    // CoR's centers, from the weights as every other command skins with them (normalized).
+    Character skinned = c;
+    normalizeRows(skinned.weights, static_cast<std::uint32_t>(std::max(s.root(), 0)));
+    const CorCenters& cor = corData(skinned)->centers;
+    std::printf("cor: %d of %d vertices fall back to LBS (%d moved by one joint, where LBS is exact)\n", cor.fallbackCount,
+                c.mesh.vertexCount(), cor.singleJointCount);
     for (const auto& warning : c.warnings) std::printf("warning: %s\n", warning.c_str());
 }
 

@@ -3,6 +3,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/psd_option.hpp"
 #include "core/io/obj/obj_writer.hpp"
 #include "core/scene/instance.hpp"
 
@@ -12,6 +13,7 @@ namespace {
 struct PoseArgs {
     ModelOptions model;
     PoseOptions pose;
+    PsdOptions psd;
     std::string method;
     std::string output;
 };
@@ -23,15 +25,17 @@ void addPoseCommand(CLI::App& app) {
     args->model.add(*cmd);
     args->pose.add(*cmd);
     addMethodOption(*cmd, args->method);
+    args->psd.add(*cmd);
     cmd->add_option("-o,--output", args->output, "Output .obj")->required();
     cmd->final_callback([args] {
         const CharacterPtr c = args->model.load();
         Instance instance(c);
         instance.method = &methodFromId(args->method);
         instance.setPose(args->pose.resolve(*c));
+        instance.setCorrectives(args->psd.load(c));
         printWarnings(*c);
         writeObj(args->output, instance.positions(), c->mesh.triangles,
-                 "marionette pose of " + c->name + args->pose.describe());
+                 "marionette pose of " + c->name + args->pose.describe() + args->psd.describe());
     });
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/psd_option.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -18,10 +19,11 @@ namespace {
 struct RenderArgs {
     ModelOptions model;
     PoseOptions pose;
-    std::string output, size = "800x800", camera, target, colors = "plain", joint, method;
+    PsdOptions psd;
+    std::string output, size = "800x800", camera, target, colors = "plain", joint, method, compare;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
-    bool compare = false, noLegend = false;
+    bool noLegend = false;
     int samples = 4, quality = 92;
 };
 
@@ -71,6 +73,25 @@ Vec3 parseTarget(const std::string& text) {
     return p;
 }
 
+// --compare's methods: 2 to 4 ids of the method table, comma-separated.
+std::vector<const SkinningMethod*> compareMethods(const std::string& list) {
+    std::vector<const SkinningMethod*> methods;
+    std::stringstream in(list);
+    std::string id;
+    while (std::getline(in, id, ',')) {
+        const SkinningMethod* m = findSkinningMethod(id);
+        if (!m) throw CLI::ValidationError("--compare", "'" + id + "' is not a skinning method (" + [] {
+            std::string ids;
+            for (const std::string& i : skinningMethodIds()) ids += (ids.empty() ? "" : ", ") + i;
+            return ids;
+        }() + ")");
+        methods.push_back(m);
+    }
+    if (methods.size() < 2 || methods.size() > 4)
+        throw CLI::ValidationError("--compare", "'" + list + "': give 2 to 4 methods, e.g. lbs,dqs,cor,mush");
+    return methods;
+}
+
 void run(const RenderArgs& args) {
     int width = 0, height = 0;
     parseSize(args.size, width, height);
@@ -85,6 +106,9 @@ void run(const RenderArgs& args) {
     Instance& instance = scene.instances.emplace_back(character);
     instance.method = &methodFromId(args.method);
     instance.setPose(args.pose.resolve(*character));
+    instance.setCorrectives(args.psd.load(character));
+    const std::vector<const SkinningMethod*> panes =
+        args.compare.empty() ? std::vector<const SkinningMethod*>{} : compareMethods(args.compare);
 
     if (!args.joint.empty()) {
         options.heatJoint = jointFromArgument(character->skeleton, args.joint, "--joint");
@@ -104,7 +128,7 @@ void run(const RenderArgs& args) {
 
     // Frame the rest pose and the pose together: the character stays where it would be
     // unposed, and a raised limb still fits.
-    const int views = args.compare ? 2 : 1;
+    const int views = panes.empty() ? 1 : static_cast<int>(panes.size());
     const render::Viewport first{0, 0, width / views, height};
     render::OrbitCamera camera;
     camera.yaw = 0.35f;
@@ -114,23 +138,17 @@ void run(const RenderArgs& args) {
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 
     framebuffer.bind();
-    // --compare: the same pose under the first two methods of the table, side by side:
-    // LBS's candy-wrapper and lost volume next to DQS.
-    const auto methods = skinningMethods();
-    if (args.compare) {
-        for (int i = 0; i < 2; ++i) {
-            options.methodOverride = methods[i];
-            const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
-            renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
-        }
-    } else {
-        renderer.draw(scene, camera, options, first);
+    // --compare: the same pose and camera under 2 to 4 methods, side by side, each pane
+    // captioned (LBS's candy wrapper next to DQS, CoR, delta mush).
+    for (int i = 0; i < views; ++i) {
+        if (!panes.empty()) options.methodOverride = panes[i];
+        const int x0 = i * width / views, x1 = (i + 1) * width / views;
+        renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
     }
     render::Image image = framebuffer.read();
-    if (args.compare) {
-        const int margin = std::max(4, height / 60);
-        for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
-    }
+    const int margin = std::max(4, height / 60);
+    for (int i = 0; i < static_cast<int>(panes.size()); ++i)
+        render::drawCaption(image, i * width / views + margin, margin, panes[i]->shortLabel);
     // The legend goes beside the picture, in the background's darker color, never over the character.
     // In the skeleton view only the joint spheres carry colors (their hues), so only the
     // joint legends apply there.
@@ -162,7 +180,12 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
     addMethodOption(*cmd, args->method);
-    cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
+    cmd->add_option("--compare", args->compare,
+                    "Methods side by side, 2 to 4 panes with the same pose and camera, each labeled: a comma list "
+                    "(e.g. lbs,dqs,cor,mush; alone: lbs,dqs)")
+        ->expected(0, 1)
+        ->default_str("lbs,dqs");
+    args->psd.add(*cmd);
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
     std::string colorsHelp = "Mesh colors:";
     for (const auto& m : render::colorModes()) colorsHelp += std::string(" ") + m.id + " (" + m.help + ");";

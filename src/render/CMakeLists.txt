@@ -7,6 +7,7 @@ add_library(marionette_render STATIC
   camera.cpp
   view_options.cpp
   color_modes.cpp
+  strain_colors.cpp
   weight_colors.cpp
   legend_image.cpp
   skeleton_geometry.cpp

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include "core/rig/mesh.hpp"
+#include "core/skinning/cor_centers.hpp"
 
 namespace marionette::render {
 
@@ -75,8 +76,9 @@ CharacterBuffers::CharacterBuffers(const Character& c)
 CharacterBuffers::~CharacterBuffers() {
     const unsigned textures[] = {jointsTexture_, weightsTexture_, jointDataTexture_};
     glDeleteTextures(GLsizei(std::size(textures)), textures);
-    const unsigned buffers[] = {indexBuffer_, bindPositions_, bindNormals_, posedPositions_, posedNormals_, colors_,
-                                influences_,  jointsBuffer_,  weightsBuffer_, jointDataBuffer_};
+    const unsigned buffers[] = {indexBuffer_,   bindPositions_, bindNormals_,   posedPositions_,
+                                posedNormals_,  colors_,        influences_,    jointsBuffer_,
+                                weightsBuffer_, jointDataBuffer_, centers_};
     glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteVertexArrays(1, &vao_);
 }
@@ -104,10 +106,16 @@ void CharacterBuffers::useSkinnedPositions(const std::vector<Vec3>& positions, c
     glBindVertexArray(0);
 }
 
-void CharacterBuffers::useRestPositions(std::span<const Affine> skinTransforms, const GpuSkinningVariant& variant) {
+void CharacterBuffers::useRestPositions(const Character& character, std::span<const Affine> skinTransforms,
+                                        const GpuSkinningVariant& variant) {
     glBindVertexArray(vao_);
     pointAttribute(bindPositions_, 0);
     pointAttribute(bindNormals_, 1);
+    if (variant.vertexCenters && centers_ == 0) {
+        const std::vector<Vec3>& centers = corData(character)->centers.centers;
+        centers_ = makeBuffer(GL_ARRAY_BUFFER, centers.data(), centers.size() * sizeof(Vec3), GL_STATIC_DRAW);
+        pointAttribute(centers_, 4);
+    }
     glBindVertexArray(0);
     variant.jointTexels(skinTransforms, texels_);
     glBindBuffer(GL_TEXTURE_BUFFER, jointDataBuffer_);
@@ -115,9 +123,10 @@ void CharacterBuffers::useRestPositions(std::span<const Affine> skinTransforms, 
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-void CharacterBuffers::useColors(const ColorModeInfo& mode, const ColorInput& input, std::uint64_t poseKey) {
+void CharacterBuffers::useColors(const ColorModeInfo& mode, const ColorInput& input, std::uint64_t poseKey,
+                                 const void* poseSource) {
     if (haveColors_ && &mode == colorMode_ && input.heatJoint == colorJoint_ && input.plain == plainColor_ &&
-        (!mode.dependsOnPose || poseKey == colorPose_))
+        (!mode.dependsOnPose || (poseKey == colorPose_ && poseSource == colorPoseSource_)))
         return;
     mode.colors(input, colorScratch_);
     glBindBuffer(GL_ARRAY_BUFFER, colors_);
@@ -127,6 +136,7 @@ void CharacterBuffers::useColors(const ColorModeInfo& mode, const ColorInput& in
     colorJoint_ = input.heatJoint;
     plainColor_ = input.plain;
     colorPose_ = poseKey;
+    colorPoseSource_ = poseSource;
 }
 
 void CharacterBuffers::bindTextures() const {

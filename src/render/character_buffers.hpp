@@ -29,11 +29,16 @@ public:
     // CPU skinning: the skinned positions (and smooth normals, or none for flat shading).
     void useSkinnedPositions(const std::vector<Vec3>& positions, const std::vector<Vec3>* normals);
     // GPU skinning: the rest mesh goes in, the joints' M_j = T_j * B_j^-1 go to the shader
-    // in the variant's layout.
-    void useRestPositions(std::span<const Affine> skinTransforms, const GpuSkinningVariant& variant);
+    // in the variant's layout (and, for a variant that needs them, the character's centers
+    // of rotation, uploaded on first use).
+    void useRestPositions(const Character& character, std::span<const Affine> skinTransforms,
+                          const GpuSkinningVariant& variant);
     // Recomputes the vertex colors when the mode (or its joint, or the plain color, or for
-    // a mode that depends on the pose, the pose) changed. poseKey identifies the pose.
-    void useColors(const ColorModeInfo& mode, const ColorInput& input, std::uint64_t poseKey);
+    // a mode that depends on the pose, the pose) changed. poseKey identifies the pose and
+    // poseSource which skinned mesh it is (an instance's under one method: split panes
+    // of one pose differ, and instances of one character share these buffers).
+    void useColors(const ColorModeInfo& mode, const ColorInput& input, std::uint64_t poseKey,
+                   const void* poseSource = nullptr);
 
     void bindTextures() const;
     void drawTriangles() const;
@@ -49,7 +54,7 @@ private:
     int vertexCount_ = 0, indexCount_ = 0;
     unsigned vao_ = 0;
     unsigned indexBuffer_ = 0, bindPositions_ = 0, bindNormals_ = 0, posedPositions_ = 0, posedNormals_ = 0;
-    unsigned colors_ = 0, influences_ = 0;
+    unsigned colors_ = 0, influences_ = 0, centers_ = 0;
     unsigned jointsBuffer_ = 0, weightsBuffer_ = 0, jointDataBuffer_ = 0;
     unsigned jointsTexture_ = 0, weightsTexture_ = 0, jointDataTexture_ = 0;
     bool gpuSkinnable_ = true;
@@ -58,6 +63,7 @@ private:
     int colorJoint_ = -1;
     Vec3 plainColor_ = Vec3::Zero();
     std::uint64_t colorPose_ = 0;
+    const void* colorPoseSource_ = nullptr;
     std::vector<float> texels_;
     std::vector<Vec3> colorScratch_;
 };

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <set>
 
+#include "render/strain_colors.hpp"
 #include "render/weight_colors.hpp"
 
 namespace marionette::render {
@@ -124,6 +125,8 @@ const ColorModeInfo kModes[] = {
      dominantColors, [](const ColorInput& in) { return jointHueLegend(in, true); }},
     {ColorMode::InfluenceCount, "influences", "Number of influences", "how many joints move each vertex", false, false,
      influenceColors, influenceLegend},
+    {ColorMode::Strain, "strain", "Edge strain in the pose", "each vertex's edge-length strain in the pose, as a heat map",
+     false, true, strainColors, strainLegend},
 };
 
 }  // namespace

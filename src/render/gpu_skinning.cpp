@@ -31,9 +31,23 @@ void dualQuaternions(std::span<const Affine> m, std::vector<float>& out) {
     }
 }
 
+// Optimized centers of rotation: M_j's top three rows (for LBS of the center), then the
+// unit quaternion of its rotation (x, y, z, w), as the CPU kernel's table has them.
+void matrixRowsAndRotations(std::span<const Affine> m, std::vector<float>& out) {
+    out.clear();
+    out.reserve(m.size() * 16);
+    for (const Affine& a : m) {
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 4; ++c) out.push_back(a.matrix()(r, c));
+        const Quat q = dualQuatFromTransform(a).real;
+        for (float f : {q.x(), q.y(), q.z(), q.w()}) out.push_back(f);
+    }
+}
+
 const GpuSkinningVariant kVariants[] = {
     {"lbs", 1, 3, matrixRows},
     {"dqs", 2, 2, dualQuaternions},
+    {"cor", 3, 4, matrixRowsAndRotations, true},
 };
 
 }  // namespace

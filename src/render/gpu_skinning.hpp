@@ -18,6 +18,8 @@ struct GpuSkinningVariant {
     int texelsPerJoint;  // RGBA32F texels per joint in the joint data buffer
     // Appends texelsPerJoint * 4 floats per joint to `out` (cleared first).
     void (*jointTexels)(std::span<const Affine> skinTransforms, std::vector<float>& out);
+    // The shader also reads a per-vertex center (aCenter: CoR's centers of rotation).
+    bool vertexCenters = false;
 };
 
 std::span<const GpuSkinningVariant> gpuSkinningVariants();

@@ -92,8 +92,9 @@ struct Renderer::Impl {
     int prepareMesh(const Instance& instance, CharacterBuffers& buffers, const SkinningMethod& method,
                     SkinningDevice device, bool wantNormals) {
         const GpuSkinningVariant* gpu = findGpuSkinningVariant(method.gpuVariant);
-        if (device == SkinningDevice::Gpu && gpu && buffers.gpuSkinnable()) {
-            buffers.useRestPositions(instance.skinTransforms(), *gpu);
+        // Pose-space correctives change the rest mesh per pose: those skin on the CPU.
+        if (device == SkinningDevice::Gpu && gpu && buffers.gpuSkinnable() && !instance.correctives()) {
+            buffers.useRestPositions(instance.character(), instance.skinTransforms(), *gpu);
             return gpu->shaderMode;
         }
         buffers.useSkinnedPositions(instance.positions(method), wantNormals ? &instance.vertexNormals(method) : nullptr);
@@ -124,7 +125,7 @@ struct Renderer::Impl {
         const std::span<const Vec3> posed =
             mode.dependsOnPose ? std::span<const Vec3>(instance.positions(method)) : std::span<const Vec3>();
         buffers.useColors(mode, {c, posed, options.effectiveHeatJoint(index), options.meshColor},
-                          instance.poseRevision());
+                          instance.poseRevision(), posed.data());  // the skinned mesh: one per instance and method
         mesh.use();
         mesh.set("uViewProjection", viewProjection);
         mesh.set("uView", view);

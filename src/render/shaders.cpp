@@ -7,18 +7,21 @@ namespace marionette::render::shaders {
 // joint and weight buffers. uJointData holds each joint's data in the layout of the
 // variant that uSkinning names (gpu_skinning.cpp): for linear blend, M_j = T_j * B_j^-1 as
 // three texels (its top three rows); for dual quaternions, two texels (real part, dual
-// part; x, y, z, w). Positions are skinned in the character's space, then placed in the
-// world by uModel.
+// part; x, y, z, w); for optimized centers of rotation, four (the matrix's three rows,
+// then its rotation's quaternion), with each vertex's center in aCenter. Positions are
+// skinned in the character's space, then placed in the world by uModel.
 const char* const kMeshVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec3 aColor;
 layout(location = 3) in uvec2 aInfluences;
+layout(location = 4) in vec3 aCenter;  // CoR's center of rotation (variant "cor" only)
 
 uniform mat4 uViewProjection;
 uniform mat4 uView;
 uniform mat4 uModel;     // the instance's placement
-uniform int uSkinning;  // 0: positions are already skinned; 1: linear blend; 2: dual quaternions
+uniform int uSkinning;  // 0: positions are already skinned; 1: linear blend; 2: dual quaternions;
+                        // 3: optimized centers of rotation
 uniform usamplerBuffer uInfluenceJoints;
 uniform samplerBuffer uInfluenceWeights;
 uniform samplerBuffer uJointData;
@@ -66,11 +69,36 @@ void skinDualQuaternion(inout vec3 p, inout vec3 n) {
     n = n + 2.0 * cross(real.xyz, cross(real.xyz, n) + real.w * n);
 }
 
+// Optimized centers of rotation (Le and Hodgins 2016), as the CPU kernel: the blended
+// quaternion turns the vertex about its center, which moves as LBS moves it.
+void skinCenterOfRotation(inout vec3 p, inout vec3 n) {
+    vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0), q = vec4(0.0);
+    vec4 pivot = vec4(0.0, 0.0, 0.0, 1.0);
+    for (uint k = 0u; k < aInfluences.y; ++k) {
+        int entry = int(aInfluences.x + k);
+        int j = int(texelFetch(uInfluenceJoints, entry).r);
+        float w = texelFetch(uInfluenceWeights, entry).r;
+        r0 += w * texelFetch(uJointData, 4 * j);
+        r1 += w * texelFetch(uJointData, 4 * j + 1);
+        r2 += w * texelFetch(uJointData, 4 * j + 2);
+        vec4 qj = texelFetch(uJointData, 4 * j + 3);
+        if (k == 0u) pivot = qj;
+        q += (dot(qj, pivot) < 0.0 ? -w : w) * qj;
+    }
+    float len = length(q);
+    q = len > 0.0 ? q / len : vec4(0.0);
+    vec4 c = vec4(aCenter, 1.0);
+    vec3 d = p - aCenter;
+    p = d + 2.0 * cross(q.xyz, cross(q.xyz, d) + q.w * d) + vec3(dot(r0, c), dot(r1, c), dot(r2, c));
+    n = n + 2.0 * cross(q.xyz, cross(q.xyz, n) + q.w * n);
+}
+
 void main() {
     vec3 p = aPosition;
     vec3 n = aNormal;
     if (uSkinning == 1) skinLinearBlend(p, n);
     else if (uSkinning == 2) skinDualQuaternion(p, n);
+    else if (uSkinning == 3) skinCenterOfRotation(p, n);
     vWorldPosition = p;
     vec4 world = uModel * vec4(p, 1.0);
     fViewPosition = (uView * world).xyz;

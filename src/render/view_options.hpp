@@ -18,6 +18,7 @@ enum class ColorMode {
     WeightHeat,      // one joint's weights as a heat map (ViewOptions::heatJoint)
     DominantJoint,   // each vertex the hue of the joint with its largest weight
     InfluenceCount,  // how many joints move each vertex
+    Strain,          // each vertex's edge-length strain in the pose (a heat map)
 };
 
 enum class Shading { Flat, Smooth };

@@ -9,3 +9,5 @@ marionette_add_gtest(deformers_tests
     artifacts_test.cpp
   LIBS marionette_core)
 
+
+marionette_add_shell_test(deformers_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/deformers_cli_test.sh)

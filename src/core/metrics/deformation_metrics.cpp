@@ -196,6 +196,21 @@ void MetricsBasis::vertexStrain(std::span<const Vec3> posed, std::vector<float>&
         if (count[v] > 0) out[v] /= static_cast<float>(count[v]);
 }
 
+MetricsBasis::Near MetricsBasis::measureNear(std::span<const Vec3> posed, const std::vector<int>& joints) const {
+    auto among = [&](int j) { return std::find(joints.begin(), joints.end(), j) != joints.end(); };
+    Near near;
+    for (const Region& region : regions_)
+        if (among(region.joint)) near.restVolume += region.restVolume, near.volume += regionVolume(posed, region);
+    std::vector<double> values;
+    for (std::size_t e = 0; e < edges_.size(); ++e) {
+        const auto [a, b] = edges_[e];
+        if (among(dominant_[a]) && among(dominant_[b]))
+            values.push_back(std::abs((posed[a] - posed[b]).norm() / restLength_[e] - 1.0));
+    }
+    near.strain = spreadOf(values);
+    return near;
+}
+
 std::shared_ptr<const MetricsBasis> metricsBasis(const Character& c) {
     return c.derived.get<MetricsBasis>("metrics basis", [&] { return std::make_shared<const MetricsBasis>(c); });
 }

@@ -63,6 +63,16 @@ public:
     // Per vertex: the mean strain |l / l_rest - 1| of its edges (0 for a vertex on none).
     void vertexStrain(std::span<const Vec3> posed, std::vector<float>& out) const;
 
+    // Near some joints (their regions together: a joint and its parent hold the blend
+    // around the joint between them): the regions' summed volume at rest and posed, and
+    // the strain of the edges whose two ends those joints dominate.
+    struct Near {
+        double restVolume = 0, volume = 0;
+        double volumeChange() const { return restVolume != 0 ? volume / restVolume - 1.0 : 0.0; }
+        Spread strain;
+    };
+    Near measureNear(std::span<const Vec3> posed, const std::vector<int>& joints) const;
+
 private:
     struct Region {
         int joint = -1;

@@ -3,4 +3,5 @@
 target_sources(marionette_core PRIVATE
   metrics/mesh_parts.cpp
   metrics/deformation_metrics.cpp
+  metrics/sweep.cpp
 )

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -65,7 +66,8 @@ public:
     // M_j = T_j * B_j^-1.
     const AffineList& skinTransforms() const;
     // The skinned vertices (character space, rest mesh order) under `method`, or under
-    // another method (cached apart, for split views).
+    // another method (cached apart, for split views). The reference stays valid for the
+    // instance's life (its contents follow the pose).
     const std::vector<Vec3>& positions() const { return positions(*method); }
     const std::vector<Vec3>& positions(const SkinningMethod& m) const;
     // Unit smooth-shading normals: the rest normals skinned by the method.
@@ -96,7 +98,7 @@ private:
     mutable std::uint64_t fkRevision_ = 0;
     mutable int fkRuns_ = 0;
     mutable AffineList world_, skin_;
-    mutable std::vector<Skinned> skinned_;
+    mutable std::deque<Skinned> skinned_;  // a deque: what positions(m) returned stays valid as methods are added
     mutable std::uint64_t faceRevision_ = 0;
     mutable const SkinningMethod* faceMethod_ = nullptr;
     mutable std::vector<Vec3> faceNormals_;
