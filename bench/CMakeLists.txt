@@ -7,3 +7,8 @@ target_link_libraries(bench_skinning PRIVATE marionette_core benchmark::benchmar
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE marionette_core benchmark::benchmark)
 target_compile_definitions(bench_io PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+
+# The deformers (cor, mush, psd) against the LBS kernel in the same run (docs/performance.md).
+add_executable(bench_deformers bench_deformers.cpp)
+target_link_libraries(bench_deformers PRIVATE marionette_core benchmark::benchmark)
+target_compile_definitions(bench_deformers PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")

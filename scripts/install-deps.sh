@@ -8,7 +8,7 @@ want=${1:-build}
 build_pkgs=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libglfw3-dev libimgui-dev libepoxy-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   libstb-dev libcli11-dev libtinygltf-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libplplot-dev libsuitesparse-dev)
+  libassimp-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libplplot-dev plplot-driver-cairo libsuitesparse-dev)
 test_pkgs=(xvfb xauth xdotool x11-utils imagemagick ffmpeg)
 asan_pkgs=(clang libclang-rt-14-dev)
 

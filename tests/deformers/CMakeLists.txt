@@ -9,5 +9,9 @@ marionette_add_gtest(deformers_tests
     artifacts_test.cpp
   LIBS marionette_core)
 
-
 marionette_add_shell_test(deformers_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/deformers_cli_test.sh)
+
+# The strain color mode (render/strain_colors.hpp), where the renderer is built.
+if(MARIONETTE_GUI)
+  marionette_add_gtest(deformers_render_tests SOURCES strain_colors_test.cpp LIBS marionette_render)
+endif()

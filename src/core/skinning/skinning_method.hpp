@@ -7,7 +7,11 @@
 // A method deforms from spans: the character's weights (through its cached PackedSkin and
 // any per-method data, both on Character::derived), the joints' skinning transforms, and
 // the rest positions, which a layer above (pose-space deformation) may replace with
-// corrected ones without copying the character.
+// corrected ones without copying the character. Every method's result is affine in those
+// per vertex (PSD's pull-back relies on it); a method that precomputes from the rest shape
+// (CoR's centers, delta mush's smoothing and frames) keeps that data and moves each
+// vertex's offset by its own per-vertex transform (CoR: the blended rotation; mush: the
+// smoothed frames).
 #pragma once
 
 #include <span>

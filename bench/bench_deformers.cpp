@@ -1,0 +1,176 @@
+// The deformers of issue 14 against the LBS kernel, in the same run, on rigs with a real
+// surface (CoR's centers and delta mush's smoothing need one): the course's Model1 and a
+// closed tube of a million vertices with 4 influences a vertex and 18 joints. Items are
+// vertices: items_per_second is vertices a second (ns/vertex = 1e9 / that).
+//
+//   bench_deformers --benchmark_filter='Skin/.*/Model1'      every method on Model1
+//   bench_deformers --benchmark_filter='CorPrecompute'        CoR's precomputation, 1 and 2 threads
+//   bench_deformers --benchmark_filter='Psd'                  LBS with 8 pose-space examples
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "core/io/asset_spec.hpp"
+#include "core/pose/forward_kinematics.hpp"
+#include "core/psd/pose_space_deformer.hpp"
+#include "core/skinning/cor_centers.hpp"
+#include "core/skinning/skinning_method.hpp"
+#include "core/skinning/tube_rig.hpp"
+
+using namespace marionette;
+
+namespace {
+
+enum Rig { kModel1, kTube1M };
+const char* const kRigNames[] = {"Model1", "tube1M"};
+
+CharacterPtr rig(Rig which) {
+    static std::map<Rig, CharacterPtr> rigs;
+    auto& c = rigs[which];
+    if (c) return c;
+    if (which == kModel1) {
+        c = loadCharacter(AssetSpec::fromArgument(std::string(MARIONETTE_COURSE_DATA) + "/Model1"));
+    } else {
+        TubeRigSpec spec;
+        spec.joints = 18;
+        spec.influences = 4;
+        spec.falloff = 0.6f;
+        spec.rings = 2000;  // 1,000,000 vertices, triangles about 3:1
+        spec.sides = 500;
+        c = makeTubeRig(spec);
+    }
+    return c;
+}
+
+ThreadPool& pool(int threads) {
+    static std::map<int, std::unique_ptr<ThreadPool>> pools;
+    auto& p = pools[threads];
+    if (!p) p = std::make_unique<ThreadPool>(threads);
+    return *p;
+}
+
+// A pose that bends and twists every joint a little.
+AffineList posedTransforms(const Character& c) {
+    Pose pose = Pose::rest(c.skeleton);
+    for (int j = 1; j < c.skeleton.size(); ++j)
+        setJointEuler(c.skeleton, pose, j, Vec3(0.3f * std::sin(float(j)), 0.25f, -0.2f * std::cos(float(j))));
+    AffineList world, m;
+    forwardKinematics(c.skeleton, pose, world);
+    skinningTransforms(world, c.inverseBinds, m);
+    return m;
+}
+
+// args: threads, normals (0/1)
+void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
+    const CharacterPtr c = rig(which);
+    const AffineList m = posedTransforms(*c);
+    SkinOptions options;
+    options.pool = &pool(static_cast<int>(state.range(0)));
+    options.maxThreads = static_cast<int>(state.range(0));
+    std::vector<Vec3> positions(c->mesh.positions.size()), normals(state.range(1) ? positions.size() : 0);
+    if (method->prepare) method->prepare(*c);  // the per-character data, once, outside the timing
+    method->skin({*c, m, {}}, {positions, normals}, options);
+    for (auto _ : state) {
+        method->skin({*c, m, {}}, {positions, normals}, options);
+        benchmark::DoNotOptimize(positions.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(positions.size()));
+}
+
+// CoR's precomputation on Model1 (13,336 vertices), timed from nothing each time.
+void CorPrecompute(benchmark::State& state) {
+    const CharacterPtr c = rig(kModel1);
+    CorOptions options;
+    options.pool = &pool(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        CorCenters centers = computeCorCenters(c->mesh, c->weights, options);
+        benchmark::DoNotOptimize(centers.centers.data());
+    }
+    state.SetItemsProcessed(state.iterations() * c->mesh.vertexCount());
+}
+
+// Eight sculpted examples, each bending joint e a little and pushing the surface out near
+// it (local sculpts, as an artist makes them), or everywhere (`dense`: every vertex in
+// every example, the worst case).
+std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, bool dense) {
+    static std::map<std::pair<Rig, bool>, std::shared_ptr<const PoseSpaceDeformer>> made;
+    auto& psd = made[{which, dense}];
+    if (psd) return psd;
+    const CharacterPtr c = rig(which);
+    const Bounds bounds = boundsOf(c->mesh.positions);
+    std::vector<PsdExample> examples;
+    for (int e = 0; e < 8; ++e) {
+        const int joint = 1 + e * (c->skeleton.size() - 2) / 8;
+        PsdExample ex;
+        ex.pose = Pose::rest(c->skeleton);
+        setJointEuler(c->skeleton, ex.pose, joint, Vec3(0.4f, 0.1f * e, 0.2f));
+        AffineList world, m;
+        forwardKinematics(c->skeleton, ex.pose, world);
+        skinningTransforms(world, c->inverseBinds, m);
+        skinCharacter(*findSkinningMethod("lbs"), *c, m, ex.target);
+        const Vec3 center = world[joint].translation();
+        const float reach = 0.1f * 2.0f * bounds.radius();
+        for (std::size_t v = 0; v < ex.target.size(); ++v) {
+            const float d = (ex.target[v] - center).norm();
+            if (dense || d < reach) ex.target[v] += 0.01f * reach * Vec3(1.0f, 0.5f, 0.25f);
+        }
+        ex.source = "bench";
+        examples.push_back(std::move(ex));
+    }
+    psd = std::make_shared<const PoseSpaceDeformer>(c, std::move(examples));
+    return psd;
+}
+
+// LBS with eight pose-space examples: the RBF weights, the corrected rest mesh, and the
+// skinning of it (args: dense 0/1).
+void Psd8(benchmark::State& state, Rig which) {
+    const CharacterPtr c = rig(which);
+    const auto psd = eightExamples(which, state.range(0) != 0);
+    const SkinningMethod& lbs = *findSkinningMethod("lbs");
+    Pose pose = Pose::rest(c->skeleton);
+    for (int j = 1; j < c->skeleton.size(); ++j) setJointEuler(c->skeleton, pose, j, Vec3(0.2f, 0.05f, 0.1f));
+    AffineList world, m;
+    forwardKinematics(c->skeleton, pose, world);
+    skinningTransforms(world, c->inverseBinds, m);
+    SkinOptions options;
+    options.pool = &pool(1);
+    options.maxThreads = 1;
+    std::vector<Vec3> rest, positions(c->mesh.positions.size()), normals(positions.size());
+    psd->correctedRest(lbs, pose, rest);  // builds the corrections, outside the timing
+    for (auto _ : state) {
+        psd->correctedRest(lbs, pose, rest);
+        lbs.skin({*c, m, rest}, {positions, normals}, options);
+        benchmark::DoNotOptimize(positions.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(positions.size()));
+    state.counters["corrected"] = static_cast<double>(psd->corrections(lbs).vertices.size());
+}
+
+}  // namespace
+
+// Every method of the table on both rigs, positions and normals, one thread (and two on
+// the big rig): a new method is benchmarked with no edit here.
+const bool kRegistered = [] {
+    for (Rig which : {kModel1, kTube1M})
+        for (const SkinningMethod* m : skinningMethods()) {
+            auto* b = benchmark::RegisterBenchmark(("Skin/" + std::string(m->id) + "/" + kRigNames[which]).c_str(), skin, m, which);
+            b->ArgNames({"threads", "normals"})->Args({1, 1});
+            if (which == kTube1M) b->Args({2, 1});
+            b->Unit(benchmark::kMicrosecond);
+        }
+    for (Rig which : {kModel1, kTube1M})
+        benchmark::RegisterBenchmark(("Psd8/lbs/" + std::string(kRigNames[which])).c_str(), Psd8, which)
+            ->ArgNames({"dense"})
+            ->Arg(0)
+            ->Arg(1)
+            ->Unit(benchmark::kMicrosecond);
+    return true;
+}();
+
+BENCHMARK(CorPrecompute)->ArgNames({"threads"})->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+BENCHMARK_MAIN();
