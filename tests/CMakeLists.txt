@@ -31,6 +31,7 @@ endfunction()
 # One folder of tests per area of the tree. The renderer's and the viewer's need the GUI
 # layers (MARIONETTE_GUI=ON, the default).
 add_subdirectory(core)
+add_subdirectory(anim)
 add_subdirectory(cli)
 add_subdirectory(skinning)
 add_subdirectory(weights)

@@ -15,6 +15,9 @@ struct AssetSpec {
     bool rawWeights = false;          // keep weight rows as in the file (no normalization)
     bool weightsOptional = false;     // a course prefix without .attach still loads (rigid to the root)
     int skin = -1;                    // which character, where a file has several (-1: the first)
+    // The character a clips-only file (.keys) is read for: its joint lines are relative to
+    // this character's rest pose (io/keys/keys_file.hpp). Null: an identity rest pose.
+    CharacterPtr clipsFor;
 
     static AssetSpec fromArgument(std::string model) {
         AssetSpec s;

@@ -6,7 +6,9 @@
 #include <filesystem>
 
 #include "core/io/builtin_format.hpp"
+#include "core/io/bvh/bvh_format.hpp"
 #include "core/io/course/course_format.hpp"
+#include "core/io/keys/keys_format.hpp"
 #include "core/io/obj/obj_format.hpp"
 
 namespace marionette {
@@ -16,10 +18,13 @@ namespace {
 const AssetFormat kFormats[] = {
     builtinFormat(),
     courseFormat(),
+    keysFormat(),
+    bvhFormat(),
 };
 
 const AssetWriter kWriters[] = {
     objRestMeshWriter(),
+    keysWriter(),
 };
 
 }  // namespace

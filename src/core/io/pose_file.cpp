@@ -25,6 +25,27 @@ void appendVec3(std::string& out, const Vec3& v) {
 
 }  // namespace
 
+Transform parsePoseLine(const TextScanner& in, const std::vector<std::string_view>& f, const Joint& joint,
+                        PoseLineParts* given) {
+    if (f.size() < 3) in.fail("expected " + std::string(kLineForm) + ", got " + std::to_string(f.size()) + " fields");
+    const Vec3 euler(in.parseFloat(f[0], "rx"), in.parseFloat(f[1], "ry"), in.parseFloat(f[2], "rz"));
+    Transform local = joint.rest;
+    local.rotation = (joint.rest.rotation * quatFromEulerXYZ(euler)).normalized();
+    bool haveT = false, haveS = false;
+    for (std::size_t k = 3; k < f.size(); k += 4) {
+        const bool t = f[k] == "t", s = f[k] == "s";
+        if (!t && !s) in.fail("expected 't' or 's' after the angles, got " + quoted(f[k]) + " (a line is " + kLineForm + ")");
+        if ((t && haveT) || (s && haveS)) in.fail(std::string("'") + (t ? "t" : "s") + "' given twice");
+        if (k + 4 > f.size())
+            in.fail(std::string("'") + (t ? "t" : "s") + "' needs three numbers X Y Z");
+        if (t) local.translation = parseVec3(in, f, k + 1, "t");
+        else local.scale = parseVec3(in, f, k + 1, "s");
+        (t ? haveT : haveS) = true;
+    }
+    if (given) *given = {euler, haveT, haveS};
+    return local;
+}
+
 Pose parsePose(std::string_view text, const std::string& source, const Skeleton& skeleton) {
     TextScanner in(text, source);
     Pose pose = Pose::rest(skeleton);
@@ -36,19 +57,7 @@ Pose parsePose(std::string_view text, const std::string& source, const Skeleton&
         if (f.size() < 3) in.fail("expected " + std::string(kLineForm) + ", got " + std::to_string(f.size()) + " fields");
         if (joint == jointCount)
             in.fail("more pose lines than the skeleton's " + std::to_string(jointCount) + " joints");
-        const Vec3 euler(in.parseFloat(f[0], "rx"), in.parseFloat(f[1], "ry"), in.parseFloat(f[2], "rz"));
-        setJointEuler(skeleton, pose, joint, euler);
-        bool haveT = false, haveS = false;
-        for (std::size_t k = 3; k < f.size(); k += 4) {
-            const bool t = f[k] == "t", s = f[k] == "s";
-            if (!t && !s) in.fail("expected 't' or 's' after the angles, got " + quoted(f[k]) + " (a line is " + kLineForm + ")");
-            if ((t && haveT) || (s && haveS)) in.fail(std::string("'") + (t ? "t" : "s") + "' given twice");
-            if (k + 4 > f.size())
-                in.fail(std::string("'") + (t ? "t" : "s") + "' needs three numbers X Y Z");
-            if (t) pose[joint].translation = parseVec3(in, f, k + 1, "t");
-            else pose[joint].scale = parseVec3(in, f, k + 1, "s");
-            (t ? haveT : haveS) = true;
-        }
+        pose[joint] = parsePoseLine(in, f, skeleton.joint(joint));
         ++joint;
     }
     return pose;
@@ -58,21 +67,27 @@ Pose readPose(const std::string& path, const Skeleton& skeleton) {
     return parsePose(readTextFile(path), path, skeleton);
 }
 
+void appendPoseLine(std::string& out, const Transform& local, const Joint& joint, const Vec3& hint, Vec3* angles) {
+    constexpr float kSame = 0.0f;  // t and s are written whenever they differ from the rest at all
+    const Vec3 euler = eulerXYZNear(joint.rest.rotation.conjugate() * local.rotation, hint);
+    if (angles) *angles = euler;
+    appendVec3(out, euler);
+    if ((local.translation - joint.rest.translation).cwiseAbs().maxCoeff() > kSame) {
+        out += " t ";
+        appendVec3(out, local.translation);
+    }
+    if ((local.scale - joint.rest.scale).cwiseAbs().maxCoeff() > kSame) {
+        out += " s ";
+        appendVec3(out, local.scale);
+    }
+}
+
 std::string formatPose(const Pose& pose, const Skeleton& skeleton) {
     std::string out = "# marionette pose v2: one line a joint, rx ry rz in radians (R = Rz*Ry*Rx on the rest rotation)"
                       " [t X Y Z: local translation] [s X Y Z: local scale]\n";
-    constexpr float kSame = 0.0f;  // t and s are written whenever they differ from the rest at all
     for (int j = 0; j < pose.size(); ++j) {
         const Joint& joint = skeleton.joint(j);
-        appendVec3(out, jointEuler(skeleton, pose, j));
-        if ((pose[j].translation - joint.rest.translation).cwiseAbs().maxCoeff() > kSame) {
-            out += " t ";
-            appendVec3(out, pose[j].translation);
-        }
-        if ((pose[j].scale - joint.rest.scale).cwiseAbs().maxCoeff() > kSame) {
-            out += " s ";
-            appendVec3(out, pose[j].scale);
-        }
+        appendPoseLine(out, pose[j], joint);
         out += "  # " + std::to_string(j) + " " + joint.name + "\n";
     }
     return out;

@@ -11,7 +11,9 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "core/io/text_scanner.hpp"
 #include "core/pose/pose.hpp"
 #include "core/rig/skeleton.hpp"
 
@@ -19,6 +21,21 @@ namespace marionette {
 
 Pose parsePose(std::string_view text, const std::string& source, const Skeleton& skeleton);
 Pose readPose(const std::string& path, const Skeleton& skeleton);
+
+// One line's fields as `joint`'s local transform: the angles on top of its rest rotation,
+// t and s replacing its rest translation and scale. `given` (optional) says which of t and
+// s the line has. Errors name the scanner's current line. Shared with .keys files, whose
+// joint lines are pose lines.
+struct PoseLineParts {
+    Vec3 euler = Vec3::Zero();
+    bool translation = false, scale = false;
+};
+Transform parsePoseLine(const TextScanner& in, const std::vector<std::string_view>& fields, const Joint& joint,
+                        PoseLineParts* given = nullptr);
+// The line for `local` on `joint` (no end of line): the angles nearest `hint` (returned in
+// `angles` when given), t and s where they differ from the rest.
+void appendPoseLine(std::string& out, const Transform& local, const Joint& joint, const Vec3& hint = Vec3::Zero(),
+                    Vec3* angles = nullptr);
 
 // One line a joint, with its index and name in a comment; `t` and `s` only where the joint
 // differs from its rest, every number in the shortest form that reads back exactly.

@@ -14,4 +14,8 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_reader.cpp
   io/obj/obj_writer.cpp
   io/obj/obj_format.cpp
+  io/keys/keys_file.cpp
+  io/keys/keys_format.cpp
+  io/bvh/bvh_reader.cpp
+  io/bvh/bvh_format.cpp
 )

@@ -1,0 +1,11 @@
+# Animation: interpolation, the sampling job, clip files (.keys, BVH), retargeting.
+marionette_add_gtest(anim_tests
+  SOURCES
+    interpolation_test.cpp
+    sampling_job_test.cpp
+    keys_file_test.cpp
+    bvh_reader_test.cpp
+    retarget_test.cpp
+  LIBS marionette_core)
+# Its own binary: it replaces operator new to count allocations.
+marionette_add_gtest(anim_allocation_tests SOURCES sampling_allocation_test.cpp LIBS marionette_core)
