@@ -2,12 +2,14 @@
 add_library(marionette_cli_commands STATIC
   commands.cpp
   model_options.cpp
+  pose_options.cpp
   info_command.cpp
   pose_command.cpp
   joints_command.cpp
   bench_command.cpp
   weights_command.cpp
   check_command.cpp
+  progress_bar.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
@@ -17,8 +19,8 @@ target_link_libraries(marionette PRIVATE marionette_cli_commands)
 
 # The renderer (src/render), when it is built: `marionette render`.
 if(TARGET marionette_render)
-  target_sources(marionette_cli_commands PRIVATE render_command.cpp)
-  target_link_libraries(marionette_cli_commands PUBLIC marionette_render)
+  target_sources(marionette_cli_commands PRIVATE render_command.cpp render_video.cpp)
+  target_link_libraries(marionette_cli_commands PUBLIC marionette_render marionette_video)
   target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_RENDER)
 endif()
 

@@ -1,4 +1,4 @@
-// `marionette joints MODEL [--pose P] [--json]`: every joint's world position after forward
+// `marionette joints MODEL [--pose P | --anim FILE --time T] [--json]`: every joint's world position after forward
 // kinematics, one line a joint in joint order, `index name x y z` (9 significant digits),
 // or one JSON object. The plain way to check FK, animation and IK from outside.
 #include <cstdio>
@@ -19,9 +19,10 @@ struct JointsArgs {
 };
 
 void run(const JointsArgs& args) {
-    const CharacterPtr c = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    const CharacterPtr c = pickCharacter(asset, args.model.spec());
     Instance instance(c);
-    instance.setPose(args.pose.resolve(*c));
+    instance.setPose(args.pose.resolve(asset, c));
     const AffineList& world = instance.jointWorld();
     const Skeleton& s = c->skeleton;
     if (!args.json) {

@@ -4,7 +4,6 @@
 
 #include "core/builtin/builtin_characters.hpp"
 #include "core/io/format_registry.hpp"
-#include "core/io/pose_file.hpp"
 #include "core/skinning/skinning_method.hpp"
 
 namespace marionette::cli {
@@ -39,18 +38,6 @@ AssetSpec ModelOptions::spec() const {
     s.skin = skin;
     return s;
 }
-
-void PoseOptions::add(CLI::App& cmd) {
-    cmd.add_option("--pose,-p", pose,
-                   "Pose file: one 'rx ry rz [t X Y Z] [s X Y Z]' line per joint, radians (default: the rest pose)");
-}
-
-Pose PoseOptions::resolve(const Character& character) const {
-    if (pose.empty()) return Pose::rest(character.skeleton);
-    return readPose(pose, character.skeleton);
-}
-
-std::string PoseOptions::describe() const { return pose.empty() ? "" : " with " + pose; }
 
 CLI::Option* addMethodOption(CLI::App& cmd, std::string& id, const std::string& what) {
     std::string help = what + ":";

@@ -25,16 +25,42 @@ struct ModelOptions {
     CharacterPtr load() const { return loadCharacter(spec()); }
 };
 
-// --pose FILE: the pose a command puts its character in (the rest pose without it).
+// The clip a command plays: which one, from which file, made for the command's character.
+struct ClipChoice {
+    ClipPtr clip;
+    std::string from;       // the file it came from, for messages
+    bool retargeted = false;
+};
+
+// The pose a command puts its character in: --pose FILE, or a clip at a time,
+// --anim FILE [--clip C] --time T [--loop], where FILE is a .keys, BVH or any file with clips
+// (glTF, Assimp's) and a clip made for another skeleton is retargeted onto the character by
+// joint names; when MODEL itself carries clips, --clip C --time T alone will do. Without
+// any: the rest pose. A time past either end holds the end's keys, unless --loop.
 struct PoseOptions {
-    std::string pose;
+    std::string pose, anim, clip;
+    float time = 0;
+    bool loop = false;
 
     void add(CLI::App& cmd);
-    bool given() const { return !pose.empty(); }
-    Pose resolve(const Character& character) const;
-    // For messages: " with wave.pose", or "".
+    bool given() const { return !pose.empty() || animated(); }
+    bool animated() const { return !anim.empty() || !clip.empty() || timeGiven(); }
+    bool timeGiven() const { return timeOption_ && timeOption_->count() > 0; }
+
+    // The clip --anim and --clip pick (MODEL's own without --anim), for `character`. Throws
+    // std::invalid_argument when there is none or no such clip.
+    ClipChoice chooseClip(const Asset& model, const CharacterPtr& character) const;
+    // The pose: --pose's, the clip's at --time, or the rest pose. `model` is what MODEL held.
+    Pose resolve(const Asset& model, const CharacterPtr& character) const;
+    // For messages: " with wave.pose", " with walk.bvh at 0.5 s", or "".
     std::string describe() const;
+
+private:
+    CLI::Option* timeOption_ = nullptr;
 };
+
+// A clip by name, else by index ("walk", "2"); -1 when there is none.
+int findClip(const std::vector<ClipPtr>& clips, const std::string& nameOrIndex);
 
 // --method M, its choices read from the skinning method table.
 CLI::Option* addMethodOption(CLI::App& cmd, std::string& id, const std::string& what = "Skinning method");

@@ -1,4 +1,4 @@
-// `marionette pose MODEL --pose POSE -o OUT.obj`: the skinned mesh as OBJ.
+// `marionette pose MODEL [--pose POSE | --anim FILE --time T] -o OUT.obj`: the skinned mesh as OBJ.
 #include <cstdio>
 
 #include "cli/commands.hpp"
@@ -25,10 +25,11 @@ void addPoseCommand(CLI::App& app) {
     addMethodOption(*cmd, args->method);
     cmd->add_option("-o,--output", args->output, "Output .obj")->required();
     cmd->final_callback([args] {
-        const CharacterPtr c = args->model.load();
+        const Asset asset = args->model.loadAsset();
+        const CharacterPtr c = pickCharacter(asset, args->model.spec());
         Instance instance(c);
         instance.method = &methodFromId(args->method);
-        instance.setPose(args->pose.resolve(*c));
+        instance.setPose(args->pose.resolve(asset, c));
         printWarnings(*c);
         writeObj(args->output, instance.positions(), c->mesh.triangles,
                  "marionette pose of " + c->name + args->pose.describe());

@@ -1,11 +1,15 @@
-// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character, drawn
-// offscreen (EGL, Mesa's surfaceless platform: no display needed) by the viewer's renderer.
+// `marionette render MODEL [--pose POSE | --anim FILE --time T] -o OUT.png`: a picture of a posed
+// character, drawn offscreen (EGL, Mesa's surfaceless platform: no display needed) by the
+// viewer's renderer. With a video name (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays the clip
+// instead (render_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/render_video.hpp"
+#include "core/anim/scene_player.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -18,6 +22,7 @@ namespace {
 struct RenderArgs {
     ModelOptions model;
     PoseOptions pose;
+    VideoOptions video;
     std::string output, size = "800x800", camera, target, colors = "plain", joint, method;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
@@ -74,17 +79,24 @@ Vec3 parseTarget(const std::string& text) {
 void run(const RenderArgs& args) {
     int width = 0, height = 0;
     parseSize(args.size, width, height);
-    if (!render::isSupportedImagePath(args.output))
-        throw CLI::ValidationError("--output", "'" + args.output + "': the image type comes from the extension: .png, .jpg or .jpeg");
+    const bool video = VideoOptions::isVideo(args.output);
+    if (!video && !render::isSupportedImagePath(args.output))
+        throw CLI::ValidationError("--output", "'" + args.output + "': the type comes from the extension: .png, .jpg or .jpeg, "
+                                   "or a video: .mp4, .gif, or numbered frames NAME%04d.png");
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
-    const CharacterPtr character = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    const CharacterPtr character = pickCharacter(asset, args.model.spec());
     printWarnings(*character);
     Scene scene;
     Instance& instance = scene.instances.emplace_back(character);
     instance.method = &methodFromId(args.method);
-    instance.setPose(args.pose.resolve(*character));
+    if (video && args.pose.timeGiven())
+        throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
+    if (video) instance.animation = {args.pose.chooseClip(asset, character).clip, 0.0f, args.pose.loop};
+    else instance.setPose(args.pose.resolve(asset, character));
+    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.pose.loop) : std::vector<float>{};
 
     if (!args.joint.empty()) {
         options.heatJoint = jointFromArgument(character->skeleton, args.joint, "--joint");
@@ -92,7 +104,7 @@ void run(const RenderArgs& args) {
     }
     for (const auto& s : args.select) options.selectedJoints.push_back({0, jointFromArgument(character->skeleton, s, "--select")});
     options.showMesh = !args.skeleton;
-    options.showSkeleton = args.skeleton || args.withSkeleton;
+    options.showSkeleton = args.skeleton || args.withSkeleton || !character->hasMesh();  // a BVH: a stick figure
     options.showAxes = args.axes;
     options.showFloor = !args.noFloor;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
@@ -109,39 +121,43 @@ void run(const RenderArgs& args) {
     render::OrbitCamera camera;
     camera.yaw = 0.35f;
     camera.pitch = 0.15f;
-    camera.frame(merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
+    camera.frame(merge(sceneRestBounds(scene), video ? animationBounds(scene, frameTimes) : scenePosedBounds(scene)), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 
-    framebuffer.bind();
-    // --compare: the same pose under the first two methods of the table, side by side:
-    // LBS's candy-wrapper and lost volume next to DQS.
-    const auto methods = skinningMethods();
-    if (args.compare) {
-        for (int i = 0; i < 2; ++i) {
-            options.methodOverride = methods[i];
-            const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
-            renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
+    const auto picture = [&] {
+        framebuffer.bind();
+        // --compare: the same pose under the first two methods of the table, side by side:
+        // LBS's candy-wrapper and lost volume next to DQS.
+        const auto methods = skinningMethods();
+        if (args.compare) {
+            for (int i = 0; i < 2; ++i) {
+                options.methodOverride = methods[i];
+                const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
+                renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
+            }
+        } else {
+            renderer.draw(scene, camera, options, first);
         }
-    } else {
-        renderer.draw(scene, camera, options, first);
-    }
-    render::Image image = framebuffer.read();
-    if (args.compare) {
-        const int margin = std::max(4, height / 60);
-        for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
-    }
-    // The legend goes beside the picture, in the background's darker color, never over the character.
-    // In the skeleton view only the joint spheres carry colors (their hues), so only the
-    // joint legends apply there.
-    const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-    if (!args.noLegend && colorsShown)
-        image = render::withLegend(
-            image,
-            render::colorModeInfo(options.colorMode)
-                .legend({*character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor}),
-            options.backgroundBottom);
-    render::writeImage(args.output, image, args.quality);
+        render::Image image = framebuffer.read();
+        if (args.compare) {
+            const int margin = std::max(4, height / 60);
+            for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
+        }
+        // The legend goes beside the picture, in the background's darker color, never over the character.
+        // In the skeleton view only the joint spheres carry colors (their hues), so only the
+        // joint legends apply there.
+        const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
+        if (!args.noLegend && colorsShown)
+            image = render::withLegend(
+                image,
+                render::colorModeInfo(options.colorMode)
+                    .legend({*character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor}),
+                options.backgroundBottom);
+        return image;
+    };
+    if (video) return writeVideo(args.output, scene, frameTimes, args.video.fps, picture);
+    render::writeImage(args.output, picture(), args.quality);
 }
 }  // namespace
 
@@ -150,7 +166,10 @@ void addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     args->model.add(*cmd);
     args->pose.add(*cmd);
-    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required();
+    args->video.add(*cmd);
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
+        ->required();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
     cmd->add_flag("--with-skeleton", args->withSkeleton, "Draw the skeleton over the mesh");

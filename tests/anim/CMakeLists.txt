@@ -9,3 +9,9 @@ marionette_add_gtest(anim_tests
   LIBS marionette_core)
 # Its own binary: it replaces operator new to count allocations.
 marionette_add_gtest(anim_allocation_tests SOURCES sampling_allocation_test.cpp LIBS marionette_core)
+
+# Videos (src/video, built with the GUI layers): read back through libavformat.
+if(TARGET marionette_video)
+  pkg_check_modules(LIBAV_TEST REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
+  marionette_add_gtest(video_tests SOURCES video_writer_test.cpp LIBS marionette_video PkgConfig::LIBAV_TEST)
+endif()

@@ -19,6 +19,7 @@ forbid() {
 forbid core 'render/|app/|cli/|epoxy|GL/|GLFW|EGL|imgui' "must not use GL, a window, or the layers above it"
 forbid render 'app/|cli/|GLFW|imgui' "must not use the window or the layers above it"
 forbid app 'cli/' "must not use the command line"
+forbid video 'render/|app/|cli/|epoxy|GL/|GLFW|EGL|imgui' "must not use GL, a window, or the layers above it"
 # Kernel internals: only src/core/skinning's own files may include them.
 hits=$(grep -rEln '^#include "core/skinning/kernels/' "$src" | grep -v "^$src/core/skinning/")
 if [ -n "$hits" ]; then

@@ -279,4 +279,16 @@ Clip retargetClip(const Clip& clip, const Skeleton& source, const Skeleton& targ
     return out;
 }
 
+bool sameJoints(const Skeleton& a, const Skeleton& b) {
+    if (a.size() != b.size()) return false;
+    for (int j = 0; j < a.size(); ++j)
+        if (a.joint(j).name != b.joint(j).name || a.joint(j).parent != b.joint(j).parent) return false;
+    return true;
+}
+
+ClipPtr clipOnto(const ClipPtr& clip, const Skeleton& source, const Skeleton& target, RetargetReport* report) {
+    if (sameJoints(source, target)) return clip;
+    return std::make_shared<Clip>(retargetClip(*clip, source, target, mapJointsByName(source, target), report));
+}
+
 }  // namespace marionette

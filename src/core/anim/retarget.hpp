@@ -21,6 +21,8 @@
 // depends on (exact there, interpolated between).
 #pragma once
 
+#include <string>
+
 #include "core/anim/clip.hpp"
 #include "core/anim/joint_map.hpp"
 #include "core/rig/skeleton.hpp"
@@ -41,5 +43,12 @@ float hipHeight(const Skeleton& skeleton, int hips);
 // std::invalid_argument when the map drives no target joint.
 Clip retargetClip(const Clip& clip, const Skeleton& source, const Skeleton& target, const JointMap& map,
                   RetargetReport* report = nullptr);
+
+// True when the two skeletons have the same joints: count, names and parents, in order.
+bool sameJoints(const Skeleton& a, const Skeleton& b);
+
+// `clip`, made for `source`, for `target`: the clip itself when the two have the same joints,
+// otherwise retargeted by joint names (report->drivenJoints > 0 then says so).
+ClipPtr clipOnto(const ClipPtr& clip, const Skeleton& source, const Skeleton& target, RetargetReport* report = nullptr);
 
 }  // namespace marionette

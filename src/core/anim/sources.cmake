@@ -8,4 +8,5 @@ target_sources(marionette_core PRIVATE
   anim/sampling_job.cpp
   anim/joint_map.cpp
   anim/retarget.cpp
+  anim/scene_player.cpp
 )
