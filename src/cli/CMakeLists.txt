@@ -6,6 +6,7 @@ add_library(marionette_cli_commands STATIC
   info_command.cpp
   pose_command.cpp
   joints_command.cpp
+  retarget_command.cpp
   bench_command.cpp
   weights_command.cpp
   check_command.cpp

@@ -15,3 +15,9 @@ if(TARGET marionette_video)
   pkg_check_modules(LIBAV_TEST REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil)
   marionette_add_gtest(video_tests SOURCES video_writer_test.cpp LIBS marionette_video PkgConfig::LIBAV_TEST)
 endif()
+
+# The command line end to end (keys, BVH, retarget, videos through ffprobe).
+if(MARIONETTE_GUI)
+  marionette_add_shell_test(anim_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/anim_cli_test.sh
+    ENV ANIM_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data)
+endif()

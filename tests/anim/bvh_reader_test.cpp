@@ -77,6 +77,9 @@ TEST(BvhReader, HierarchyInFileOrderWithEndSites) {
     EXPECT_FLOAT_EQ(m.clip.duration, 1.0f);
     EXPECT_EQ(m.clip.name, "walk");
     ASSERT_EQ(m.clip.tracks.size(), 3u);  // the End Sites have no channels
+    // The rest pose: OFFSETs, but the hips where frame 0 has them (its positions are 0 0 0).
+    EXPECT_EQ(m.skeleton.joint(0).rest.translation, Vec3(0, 0, 0));
+    EXPECT_EQ(m.skeleton.joint(1).rest.translation, Vec3(0, 5, 0));
 }
 
 TEST(BvhReader, JointPositionsAgreeWithFramesWorkedByHand) {

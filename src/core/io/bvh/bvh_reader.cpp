@@ -192,23 +192,16 @@ BvhMotion parseBvh(std::string_view text, const std::string& source) {
     BvhMotion m;
     m.frames = frames;
     m.frameTime = frameTime;
-    std::vector<Joint> rig(joints.size());
-    std::vector<int> lines(joints.size());
     m.clip.name = std::filesystem::path(source).stem().string();
     std::vector<int> trackOf(joints.size(), -1);
     int values = 0;
     for (std::size_t j = 0; j < joints.size(); ++j) {
-        rig[j].name = joints[j].name;
-        rig[j].parent = joints[j].parent;
-        rig[j].rest.translation = joints[j].offset;
-        lines[j] = joints[j].line;
         values += static_cast<int>(joints[j].channels.size());
         if (joints[j].channels.empty()) continue;
         trackOf[j] = static_cast<int>(m.clip.tracks.size());
         m.clip.tracks.push_back({});
         m.clip.tracks.back().joint = static_cast<int>(j);
     }
-    m.skeleton = Skeleton::fromJoints(std::move(rig), source, lines);
 
     std::vector<double> row(static_cast<std::size_t>(values));
     int frame = 0;
@@ -255,6 +248,22 @@ BvhMotion parseBvh(std::string_view text, const std::string& source) {
         throw InputError(source, 0, "'Frames: " + std::to_string(frames) + "' but the file has " +
                                                       std::to_string(frame) + " frame lines");
     m.clip.duration = frames > 0 ? static_cast<float>((frames - 1) * double(frameTime)) : 0.0f;
+
+    // The rest pose: the OFFSETs without rotation, but a joint with position channels rests
+    // where frame 0 puts it. A mocap root's OFFSET is usually 0 with the hips' height in its
+    // channels; resting there would sink the rest pose's feet through the floor, and root
+    // motion (retargeting, the floor under a stick figure) is measured from the rest.
+    std::vector<Joint> rig(joints.size());
+    std::vector<int> lines(joints.size());
+    for (std::size_t j = 0; j < joints.size(); ++j) {
+        rig[j].name = joints[j].name;
+        rig[j].parent = joints[j].parent;
+        rig[j].rest.translation = joints[j].offset;
+        lines[j] = joints[j].line;
+        if (trackOf[j] >= 0 && !m.clip.tracks[trackOf[j]].translation.empty())
+            rig[j].rest.translation = m.clip.tracks[trackOf[j]].translation.values.front();
+    }
+    m.skeleton = Skeleton::fromJoints(std::move(rig), source, lines);
     return m;
 }
 

@@ -16,8 +16,9 @@
 // Each joint has its own channel order: its rotation is the product of its rotation channels
 // in the order listed (degrees; "Zrotation Xrotation Yrotation" is Rz * Rx * Ry), and any joint
 // may have position channels, which replace that axis of its OFFSET (the root's are its place
-// in the world). Local = Translate(translation) * R; the rest pose is the OFFSETs with no
-// rotation. An `End Site` becomes a joint of its own, named after its parent plus "_end", so
+// in the world). Local = Translate(translation) * R. The rest pose is the OFFSETs with no
+// rotation, except that a joint with position channels rests where frame 0 puts it (a mocap
+// root's OFFSET is 0 and its height is in the channels). An `End Site` becomes a joint of its own, named after its parent plus "_end", so
 // the stick figure reaches the fingertips and the head's top. Joints are numbered in file
 // order. Frame k is at time k * Frame Time; between frames the clip interpolates linearly.
 // Lines end in LF or CRLF; tokens may share lines or not. Errors are `file:line: what`.
