@@ -213,6 +213,8 @@ BvhMotion parseBvh(std::string_view text, const std::string& source) {
                     std::to_string(values) + " channels");
         for (int v = 0; v < values; ++v) row[v] = in.parseFloat(f[v], "channel value");
         const auto time = static_cast<float>(frame * double(frameTime));
+        if (frame > 0 && !(time > static_cast<float>((frame - 1) * double(frameTime))))
+            in.fail("frame " + std::to_string(frame) + "'s time is not after the previous frame's (Frame Time too small for so many frames)");
         for (std::size_t j = 0; j < joints.size(); ++j) {
             if (trackOf[j] < 0) continue;
             const BvhJoint& bj = joints[j];
