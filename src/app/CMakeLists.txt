@@ -12,6 +12,7 @@ add_library(marionette_app_model STATIC
   document/selection.cpp
   document/document.cpp
   document/pose_commands.cpp
+  document/clip_commands.cpp
   document/scene_commands.cpp
   tools/pane_view.cpp
   status_line.cpp

@@ -4,6 +4,9 @@
 #include <imgui_stdlib.h>
 
 #include <filesystem>
+#include <string_view>
+
+#include "core/io/format_registry.hpp"
 
 namespace marionette::app {
 
@@ -13,6 +16,17 @@ namespace {
 const std::vector<std::string> kModelExtensions = {".skel"};
 const std::vector<std::string> kPoseExtensions = {".pose", ".txt"};
 const std::vector<std::string> kImageExtensions = {".png", ".jpg", ".jpeg"};
+const std::vector<std::string> kKeysExtensions = {".keys"};
+// Motion: every registered format but the course's (whose files hold no clips).
+const std::vector<std::string>& motionExtensions() {
+    static const std::vector<std::string> list = [] {
+        std::vector<std::string> out;
+        for (const AssetFormat& f : assetFormats())
+            if (std::string_view(f.id) != "course") out.insert(out.end(), f.extensions.begin(), f.extensions.end());
+        return out;
+    }();
+    return list;
+}
 }  // namespace
 
 void FileDialog::open(FileDialogPurpose purpose, const std::string& initialPath) {
@@ -39,6 +53,9 @@ const char* FileDialog::title() const {
         case FileDialogPurpose::LoadPose: return "Load pose";
         case FileDialogPurpose::SavePose: return "Save pose";
         case FileDialogPurpose::SaveBitmap: return "Save bitmap file";
+        case FileDialogPurpose::LoadKeys: return "Load keyframes";
+        case FileDialogPurpose::SaveKeys: return "Save keyframes";
+        case FileDialogPurpose::ApplyMotion: return "Apply motion";
     }
     return "File";
 }
@@ -47,6 +64,9 @@ const std::vector<std::string>& FileDialog::extensions() const {
     switch (purpose_) {
         case FileDialogPurpose::OpenModel: return kModelExtensions;
         case FileDialogPurpose::SaveBitmap: return kImageExtensions;
+        case FileDialogPurpose::LoadKeys:
+        case FileDialogPurpose::SaveKeys: return kKeysExtensions;
+        case FileDialogPurpose::ApplyMotion: return motionExtensions();
         default: return kPoseExtensions;
     }
 }
@@ -77,6 +97,8 @@ std::optional<std::string> FileDialog::draw() {
         ImGui::TextWrapped("A .skel file or a prefix P (reads P.skel, P.obj, P.attach), or a built-in name.");
     else if (purpose_ == FileDialogPurpose::SaveBitmap)
         ImGui::TextWrapped("The 3D view as PNG or JPEG, chosen by the extension (.png, .jpg).");
+    else if (purpose_ == FileDialogPurpose::ApplyMotion)
+        ImGui::TextWrapped("A file's first clip (BVH, glTF, .keys ...), retargeted onto the character by joint names.");
     ImGui::TextDisabled("%s", listing_.directory.c_str());
 
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + (error_.empty() ? 0 : ImGui::GetTextLineHeightWithSpacing() * 2);
@@ -104,7 +126,8 @@ std::optional<std::string> FileDialog::draw() {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     if (ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = path_;
-    const bool saving = purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap;
+    const bool saving = purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap ||
+                        purpose_ == FileDialogPurpose::SaveKeys;
     if (ImGui::Button(saving ? "Save" : "Open", ImVec2(120, 0))) chosen = path_;
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {

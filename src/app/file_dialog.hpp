@@ -12,7 +12,7 @@
 
 namespace marionette::app {
 
-enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap };
+enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap, LoadKeys, SaveKeys, ApplyMotion };
 
 class FileDialog {
 public:

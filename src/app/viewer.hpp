@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "core/anim/clip.hpp"
 #include "core/rig/character.hpp"
 
 namespace marionette::app {
@@ -15,6 +16,9 @@ struct ViewerOptions {
     std::string sourceLabel;
     // A pose to start from (empty: the bind pose); bad files are reported in the window.
     std::string posePath;
+    // A clip to play (view --anim, or MODEL's own motion), at `time` to start with.
+    ClipPtr clip;
+    float time = 0;
 };
 
 // Throws NoDisplayError (gl_window.hpp) when there is no screen to open the window on.

@@ -17,7 +17,7 @@ void runViewer(CharacterPtr character, const ViewerOptions& options) {
 
 ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
     : window_(options.width, options.height, "Marionette"),
-      doc_(std::move(character), options.sourceLabel),
+      doc_(std::move(character), options.sourceLabel, options.clip),
       options_(options),
       tools_(makeTools()) {
     const std::vector<Tool*> tools = toolPointers();
@@ -29,6 +29,7 @@ ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
     camera_.yaw = 0.5f;
     layoutPanes();
     context().frameScene();
+    doc_.setTime(options.time);
     if (!options.posePath.empty()) {
         if (auto error = doc_.loadPose(0, options.posePath)) status_.error(*error);
         else status_.info("loaded pose " + options.posePath);

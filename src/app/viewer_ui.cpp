@@ -361,6 +361,9 @@ void ViewerApp::onFileChosen(const std::string& path) {
             }
             pendingBitmap_ = path;  // written from the next frame, without the panels over it
             break;
+        case FileDialogPurpose::LoadKeys:
+        case FileDialogPurpose::SaveKeys:
+        case FileDialogPurpose::ApplyMotion: break;  // the timeline's own dialog
     }
     fileDialog_.close();
 }

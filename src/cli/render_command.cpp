@@ -104,7 +104,7 @@ void run(const RenderArgs& args) {
     }
     for (const auto& s : args.select) options.selectedJoints.push_back({0, jointFromArgument(character->skeleton, s, "--select")});
     options.showMesh = !args.skeleton;
-    options.showSkeleton = args.skeleton || args.withSkeleton || !character->hasMesh();  // a BVH: a stick figure
+    options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
     options.showFloor = !args.noFloor;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;

@@ -35,8 +35,13 @@ void runView(const ViewArgs& args) {
     const AssetSpec source = args.model.spec();
     options.sourceLabel = source.describe();
     // Load before opening a window: a bad file is a `file:line: what` on stderr and exit 1.
-    const CharacterPtr character = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    const CharacterPtr character = pickCharacter(asset, source);
     printWarnings(*character);
+    // What it plays: --anim (or --clip) if given, else MODEL's own motion (a BVH's), if any.
+    if (args.pose.animated()) options.clip = args.pose.chooseClip(asset, character).clip;
+    else if (!asset.clips.empty()) options.clip = asset.clips.front();
+    options.time = args.pose.time;
     try {
         app::runViewer(character, options);
     } catch (const app::NoDisplayError& e) {

@@ -247,11 +247,17 @@ void Renderer::draw(const Scene& scene, const OrbitCamera& camera, const ViewOpt
     if (options.showMesh)
         for (int i = 0; i < scene.size(); ++i)
             if (scene.instances[i].visible) d.drawMesh(scene.instances[i], i, view, viewProjection, options);
-    if (options.showSkeleton) {
+    // A character without a mesh (a BVH's, a .skel alone) shows as its skeleton, a stick figure.
+    bool bare = false;
+    for (const Instance& i : scene.instances) bare = bare || (i.visible && !i.character().hasMesh());
+    if (options.showSkeleton || bare) {
         // Over a mesh the skeleton would be hidden inside it: draw it on top (an x-ray).
-        if (options.showMesh) glClear(GL_DEPTH_BUFFER_BIT);
-        for (int i = 0; i < scene.size(); ++i)
-            if (scene.instances[i].visible) d.drawSkeleton(scene.instances[i], i, view, projection, options);
+        if (options.showMesh && options.showSkeleton) glClear(GL_DEPTH_BUFFER_BIT);
+        for (int i = 0; i < scene.size(); ++i) {
+            const Instance& instance = scene.instances[i];
+            if (instance.visible && (options.showSkeleton || !instance.character().hasMesh()))
+                d.drawSkeleton(instance, i, view, projection, options);
+        }
     }
     glBindVertexArray(0);
     glUseProgram(0);

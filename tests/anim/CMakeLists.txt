@@ -6,6 +6,7 @@ marionette_add_gtest(anim_tests
     keys_file_test.cpp
     bvh_reader_test.cpp
     retarget_test.cpp
+    clip_edit_test.cpp
   LIBS marionette_core)
 # Its own binary: it replaces operator new to count allocations.
 marionette_add_gtest(anim_allocation_tests SOURCES sampling_allocation_test.cpp LIBS marionette_core)

@@ -3,8 +3,11 @@
 #include <exception>
 #include <filesystem>
 
+#include "app/document/clip_commands.hpp"
 #include "app/document/pose_commands.hpp"
 #include "app/document/scene_commands.hpp"
+#include "core/anim/clip_evaluation.hpp"
+#include "core/io/keys/keys_file.hpp"
 #include "core/io/pose_file.hpp"
 
 namespace marionette::app {
@@ -34,8 +37,13 @@ Document::State Document::freshState(std::vector<CharacterPtr> characters, std::
     return s;
 }
 
-Document::Document(CharacterPtr character, std::string sourceLabel)
-    : state_(freshState({std::move(character)}, std::move(sourceLabel))) {}
+Document::Document(CharacterPtr character, std::string sourceLabel, ClipPtr clip)
+    : state_(freshState({std::move(character)}, std::move(sourceLabel))) {
+    if (!clip) return;
+    state_.scene.instances[0].animation.clip = clip;
+    state_.records[0].savedClip = std::move(clip);
+    resample();
+}
 
 int Document::activeInstance() const {
     const int i = state_.selection.instance();
@@ -48,6 +56,8 @@ int Document::activeInstance() const {
 bool Document::poseModified(int instance) const {
     const Instance& i = this->instance(instance);
     const InstanceRecord& r = record(instance);
+    // A clip's instance: its clip is the content; playing it moves the pose, changing nothing.
+    if (i.animation.clip || r.savedClip) return i.animation.clip != r.savedClip;
     if (r.comparedRevision != i.poseRevision()) {
         r.differs = !i.pose().nearlyEquals(r.savedPose);
         r.comparedRevision = i.poseRevision();
@@ -66,6 +76,7 @@ void Document::markSaved() {
     state_.savedLayout.clear();
     for (int i = 0; i < instanceCount(); ++i) {
         state_.records[i].savedPose = instance(i).pose();
+        state_.records[i].savedClip = instance(i).animation.clip;
         state_.records[i].comparedRevision = 0;
         state_.savedLayout.push_back(layoutOf(instance(i)));
     }
@@ -74,6 +85,7 @@ void Document::markSaved() {
 // ---- editing ----------------------------------------------------------------------------
 
 void Document::perform(std::unique_ptr<Command> command) {
+    if (autoKey) command = withAutoKey(*this, std::move(command));
     command->apply(*this);
     history_.push(std::move(command));
 }
@@ -92,20 +104,29 @@ bool Document::redo() {
 
 std::optional<std::string> Document::openModel(const AssetSpec& source) {
     CharacterPtr loaded;
+    ClipPtr clip;
     try {
-        loaded = loadCharacter(source);
+        const Asset asset = loadAsset(source);
+        loaded = pickCharacter(asset, source);
+        if (!asset.clips.empty()) clip = asset.clips.front();  // a BVH's motion, a glTF's first animation
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
-    openCharacter(std::move(loaded), source.describe());
+    openCharacter(std::move(loaded), source.describe(), std::move(clip));
     return std::nullopt;
 }
 
-void Document::openCharacter(CharacterPtr character, std::string sourceLabel) {
+void Document::openCharacter(CharacterPtr character, std::string sourceLabel, ClipPtr clip) {
     const std::string label = "Open " + character->name;
+    State fresh = freshState({std::move(character)}, std::move(sourceLabel));
+    if (clip) {
+        fresh.scene.instances[0].animation.clip = clip;
+        fresh.records[0].savedClip = clip;
+    }
     history_.seal();
-    perform(std::make_unique<ReplaceSceneCommand>(label, freshState({std::move(character)}, std::move(sourceLabel))));
+    perform(std::make_unique<ReplaceSceneCommand>(label, std::move(fresh)));
     history_.seal();
+    resample();
 }
 
 std::optional<std::string> Document::loadPose(int instance, const std::string& path) {
@@ -132,6 +153,52 @@ std::optional<std::string> Document::savePose(int instance, const std::string& p
     r.savedPose = i.pose();
     r.posePath = path;
     r.comparedRevision = 0;
+    return std::nullopt;
+}
+
+// ---- animation ----------------------------------------------------------------------------
+
+void Document::setTime(float time) {
+    time_ = time;
+    player_.apply(state_.scene, time_);
+}
+
+void Document::resample(int instance) {
+    if (instance < 0) {
+        player_.apply(state_.scene, time_);
+        return;
+    }
+    Instance& i = state_.scene.instances.at(instance);
+    const InstanceAnimation& a = i.animation;
+    if (!a.clip) return;
+    i.setPose(evaluateClip(*a.clip, i.character().skeleton, clipTime(time_ - a.timeOffset, a.clip->duration, a.loop)));
+}
+
+std::optional<std::string> Document::saveKeys(int instance, const std::string& path) {
+    const Instance& i = this->instance(instance);
+    if (!i.animation.clip) return std::string("no keyframes to save: set a key first (k)");
+    try {
+        writeKeys(path, *i.animation.clip, i.character().skeleton);
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    InstanceRecord& r = state_.records[instance];
+    r.savedClip = i.animation.clip;
+    r.keysPath = path;
+    r.comparedRevision = 0;
+    return std::nullopt;
+}
+
+std::optional<std::string> Document::loadKeys(int instance, const std::string& path) {
+    ClipPtr clip;
+    try {
+        clip = std::make_shared<const Clip>(readKeys(path, &this->instance(instance).character().skeleton));
+    } catch (const std::exception& e) {
+        return std::string(e.what());
+    }
+    history_.seal();
+    perform(ClipEdit::loaded(*this, instance, std::move(clip), path));
+    history_.seal();
     return std::nullopt;
 }
 

@@ -20,6 +20,7 @@
 #include "app/document/command.hpp"
 #include "app/document/history.hpp"
 #include "app/document/selection.hpp"
+#include "core/anim/scene_player.hpp"
 #include "core/io/asset_spec.hpp"
 #include "core/scene/scene.hpp"
 
@@ -29,6 +30,11 @@ namespace marionette::app {
 struct InstanceRecord {
     Pose savedPose;        // the pose as opened, loaded or last saved: "modified" compares with it
     std::string posePath;  // the pose file it was last loaded from or saved to; empty if none
+    // The clip (Instance::animation.clip) as opened, loaded or last saved. An instance that
+    // plays a clip is modified when its clip is another than this one, not when playing moves
+    // its pose; keysPath is the keyframe file it was last loaded from or saved to.
+    ClipPtr savedClip{};
+    std::string keysPath{};
 
     // modified() is asked every frame; a pose is compared again only when it changed.
     mutable std::uint64_t comparedRevision = 0;
@@ -47,8 +53,9 @@ struct InstanceLayout {
 
 class Document {
 public:
-    // A scene of one instance of `character`, in its rest pose, with nothing to save.
-    Document(CharacterPtr character, std::string sourceLabel);
+    // A scene of one instance of `character`, in its rest pose (or playing `clip`, posed at
+    // time 0), with nothing to save.
+    Document(CharacterPtr character, std::string sourceLabel, ClipPtr clip = nullptr);
 
     // ---- reading ------------------------------------------------------------------------
     const Scene& scene() const { return state_.scene; }
@@ -87,11 +94,28 @@ public:
     // Opening is undoable (Undo "Open Model1" brings back the scene, pose and selection
     // before it): a model dropped on the window by mistake costs nothing.
     std::optional<std::string> openModel(const AssetSpec& source);
-    void openCharacter(CharacterPtr character, std::string sourceLabel);
+    // `clip`: what the instance plays (a BVH's motion), posed at time().
+    void openCharacter(CharacterPtr character, std::string sourceLabel, ClipPtr clip = nullptr);
     // Loading a pose is an edit (undoable) that also makes the file the instance's saved pose.
     std::optional<std::string> loadPose(int instance, const std::string& path);
     // Saving is not an edit: the pose becomes the saved one.
     std::optional<std::string> savePose(int instance, const std::string& path);
+
+    // ---- animation (the timeline) -------------------------------------------------------------
+    // The playhead, seconds of scene time. Not an edit, like the selection: setting it poses
+    // every instance that plays a clip (Instance::animation) at that time. Playing and
+    // scrubbing go through here; editing the clips goes through commands (clip_commands.hpp).
+    float time() const { return time_; }
+    void setTime(float time);
+    // Poses `instance` (every animated one when -1) at time() from its clip: after a clip changed.
+    void resample(int instance = -1);
+    // Auto-key: while on, every PoseEdit performed (a slider drag, an IK drag, reset) also
+    // keys the joints it changes at time() on the instance's clip, in one undoable edit.
+    bool autoKey = false;
+    // Keyframes as files: the active clip of `instance` as .keys (saving is not an edit; the
+    // clip becomes the saved one), and a .keys file as its clip (an edit, undoable).
+    std::optional<std::string> saveKeys(int instance, const std::string& path);
+    std::optional<std::string> loadKeys(int instance, const std::string& path);
 
     // ---- for commands (apply/revert), and only for them ------------------------------------
     struct State {
@@ -116,6 +140,8 @@ private:
     History history_;
     std::uint64_t sceneRevision_ = 1;
     std::uint64_t gesture_ = 0;
+    float time_ = 0;
+    ScenePlayer player_;
 };
 
 // Bitwise equality of placements.

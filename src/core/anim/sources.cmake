@@ -9,4 +9,5 @@ target_sources(marionette_core PRIVATE
   anim/joint_map.cpp
   anim/retarget.cpp
   anim/scene_player.cpp
+  anim/clip_edit.cpp
 )
