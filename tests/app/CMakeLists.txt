@@ -11,6 +11,7 @@ marionette_add_gtest(app_tests
     status_line_test.cpp
     directory_listing_test.cpp
     auto_weights_job_test.cpp
+    clip_commands_test.cpp
   LIBS marionette_app_model)
 
 marionette_add_gtest(viewer_tools_tests
@@ -24,3 +25,8 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
 set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The timeline in the window (keys, playback, curves, keyframe files), on the same helpers.
+marionette_add_shell_test(timeline_window ${CMAKE_CURRENT_SOURCE_DIR}/timeline_window_test.sh
+  ENV ANIM_DATA=${PROJECT_SOURCE_DIR}/tests/anim/data)
+set_tests_properties(timeline_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

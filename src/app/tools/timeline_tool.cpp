@@ -193,8 +193,19 @@ private:
         return i >= 0 ? ctx.document.instance(i).animation.clip : none;
     }
 
-    // The timeline's end: the scene's motion's, or the length set for keying beyond it.
-    float end(const Document& doc) const { return std::max(sceneAnimationEnd(doc.scene()), length_); }
+    // Where playing ends (and loops): the scene's motion's end, or the set length if longer;
+    // 2 s for a scene with no motion yet.
+    float end(const Document& doc) const {
+        const float motion = sceneAnimationEnd(doc.scene());
+        return std::max(motion > 0 ? motion : 2.0f, length_);
+    }
+    // What the strip shows: a little past the end, to scrub and drag keys beyond it. It holds
+    // still while a key is dragged (moving the last key moves the end).
+    float shownEnd(const Document& doc) const {
+        if (dragKey_ || curveKey_) return frozenEnd_;
+        const float e = end(doc);
+        return std::max(e * 1.25f, e + 0.5f);
+    }
 
     // The first time it is shown: along the bottom of the 3D view.
     void placeOnce(const ToolContext& ctx) {
@@ -202,10 +213,10 @@ private:
         placed_ = true;
         float x0 = 1e30f, x1 = -1e30f, y1 = -1e30f;
         for (const PaneView& p : ctx.panes) x0 = std::min(x0, p.rect().x0), x1 = std::max(x1, p.rect().x1), y1 = std::max(y1, p.rect().y1);
-        const float height = 230;
-        ImGui::SetWindowPos(ImVec2(x0 + 8, y1 - height - 8));
-        ImGui::SetWindowSize(ImVec2(std::max(x1 - x0 - 16, 400.0f), height));
+        ImGui::SetWindowPos(ImVec2(x0 + 8, y1 - kHeight - 8));
+        ImGui::SetWindowSize(ImVec2(std::max(x1 - x0 - 16, 400.0f), kHeight));
     }
+    static constexpr float kHeight = 128, kHeightWithCurves = 330;
 
     float snapToFrame(float t) const { return std::round(t * float(fps_)) / float(fps_); }
 
@@ -233,6 +244,7 @@ private:
         ctx.probe.state("playing", playing_ ? "yes" : "no");
         ctx.probe.state("autokey", doc.autoKey ? "on" : "off");
         ctx.probe.state("onion", onion_ ? "on" : "off");
+        ctx.probe.state("timeline-dialog", dialog_.isOpen() ? "open" : "none");
         const ClipPtr& clip = clipOf(ctx);
         std::string times;
         if (clip)
@@ -243,9 +255,7 @@ private:
 
     // ---- edits ----------------------------------------------------------------------------
 
-    void seek(ToolContext& ctx, float t) {
-        ctx.document.setTime(std::clamp(t, 0.0f, end(ctx.document)));
-    }
+    void seek(ToolContext& ctx, float t) { ctx.document.setTime(std::clamp(t, 0.0f, shownEnd(ctx.document))); }
 
     void togglePlay(ToolContext& ctx) {
         playing_ = !playing_;
@@ -360,13 +370,13 @@ private:
         ImGui::SameLine();
         float t = doc.time();
         ImGui::SetNextItemWidth(90);
-        if (ImGui::DragFloat("##time", &t, 0.01f, 0.0f, end(doc), "%.3f s")) seek(ctx, t);
+        if (ImGui::DragFloat("##time", &t, 0.01f, 0.0f, shownEnd(doc), "%.3f s")) seek(ctx, t);
         ImGui::SameLine();
         ImGui::Text("frame %d", int(std::lround(doc.time() * fps_)));
         ImGui::SameLine();
+        float length = end(doc);
         ImGui::SetNextItemWidth(70);
-        ImGui::DragFloat("length", &length_, 0.05f, 0.1f, 3600.0f, "%.2f s");
-        length_ = std::clamp(length_, 0.1f, 3600.0f);
+        if (ImGui::DragFloat("length", &length, 0.05f, 0.1f, 3600.0f, "%.2f s")) length_ = std::clamp(length, 0.1f, 3600.0f);
         ImGui::SameLine();
         ImGui::Checkbox("Loop", &loop_);
         ImGui::SameLine();
@@ -399,7 +409,12 @@ private:
             ImGui::SliderInt("every", &onionStep_, 1, 10, "%d frames");
         }
         ImGui::SameLine();
-        ImGui::Checkbox("Curves", &showCurves_);
+        if (ImGui::Checkbox("Curves", &showCurves_)) {  // room for them, or none
+            const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+            const float h = showCurves_ ? kHeightWithCurves : kHeight;
+            ImGui::SetWindowPos(ImVec2(pos.x, pos.y + size.y - h));
+            ImGui::SetWindowSize(ImVec2(size.x, h));
+        }
         ctx.probe.item("check:curves");
     }
 
@@ -412,8 +427,10 @@ private:
         const float width = std::max(ImGui::GetContentRegionAvail().x, 100.0f), height = 44.0f;
         ImGui::InvisibleButton("##strip", ImVec2(width, height), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
         ctx.probe.item("timeline");
-        const TimeAxis axis{p0.x + 8, p0.x + width - 8, 0.0f, end(doc)};
+        const TimeAxis axis{p0.x + 8, p0.x + width - 8, 0.0f, shownEnd(doc)};
         dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(30, 32, 38, 255), 3.0f);
+        // Past the end: shaded.
+        dl->AddRectFilled(ImVec2(axis.x(end(doc)), p0.y), ImVec2(p0.x + width, p0.y + height), IM_COL32(20, 20, 24, 255), 3.0f);
         const float step = tickStep(axis.t1 - axis.t0, axis.x1 - axis.x0);
         for (float t = 0; t <= axis.t1 + 1e-4f; t += step) {
             const float x = axis.x(t);
@@ -440,6 +457,7 @@ private:
 
         // Press: on a marker, a key drag; elsewhere, scrubbing.
         if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+            frozenEnd_ = shownEnd(doc);
             dragKey_ = hovered >= 0;
             if (dragKey_) {
                 dragFrom_ = times[hovered];
@@ -523,7 +541,7 @@ private:
         const float height = std::max(ImGui::GetContentRegionAvail().y - 4, 120.0f);
         ImGui::InvisibleButton("##curves", ImVec2(width, height), ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
         ctx.probe.item("curves");
-        const TimeAxis axis{p0.x + 8, p0.x + width - 8, 0.0f, end(doc)};
+        const TimeAxis axis{p0.x + 8, p0.x + width - 8, 0.0f, shownEnd(doc)};
         dl->AddRectFilled(p0, ImVec2(p0.x + width, p0.y + height), IM_COL32(24, 26, 30, 255), 3.0f);
 
         // The curves, sampled a few pixels apart; the value range fits them (not while dragging).
@@ -557,6 +575,11 @@ private:
         const auto y = [&](float v) { return p0.y + height - 6 - (v - valueLo_) / (valueHi_ - valueLo_) * (height - 12); };
         const auto value = [&](float py) { return valueLo_ + (p0.y + height - 6 - py) / (height - 12) * (valueHi_ - valueLo_); };
         if (valueLo_ < 0 && valueHi_ > 0) dl->AddLine(ImVec2(axis.x0, y(0)), ImVec2(axis.x1, y(0)), IM_COL32(70, 70, 80, 255));
+        char range[32];
+        std::snprintf(range, sizeof range, "%.3f", valueHi_);
+        dl->AddText(ImVec2(axis.x1 - ImGui::CalcTextSize(range).x, p0.y + 2), kRulerColor, range);
+        std::snprintf(range, sizeof range, "%.3f", valueLo_);
+        dl->AddText(ImVec2(axis.x1 - ImGui::CalcTextSize(range).x, p0.y + height - ImGui::GetTextLineHeight() - 2), kRulerColor, range);
         dl->AddLine(ImVec2(axis.x(doc.time()), p0.y), ImVec2(axis.x(doc.time()), p0.y + height), kPlayheadColor, 1.5f);
 
         const ImVec2 mouse = ImGui::GetMousePos();
@@ -573,6 +596,9 @@ private:
                 const ImVec2 at(axis.x(t), y(v));
                 const bool over = ImGui::IsItemHovered() && std::abs(mouse.x - at.x) < 5 && std::abs(mouse.y - at.y) < 5;
                 if (over) hovered = CurveKey{curve.joint, curve.channel, t};
+                ctx.probe.state("curvekey:" + skeleton.joint(curve.joint).name + "." + kChannelNames[int(curve.channel)] + ":" +
+                                    shortTime(t),
+                                std::to_string(int(at.x)) + " " + std::to_string(int(at.y)));
                 dl->AddRectFilled(ImVec2(at.x - 3.5f, at.y - 3.5f), ImVec2(at.x + 3.5f, at.y + 3.5f), over ? kKeyPicked : color);
             }
             const std::string label = skeleton.joint(curve.joint).name + "." + kChannelNames[int(curve.channel)];
@@ -587,6 +613,7 @@ private:
 
         // Drag a key in time and value: one edit from press to release.
         if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left) && hovered) {
+            frozenEnd_ = shownEnd(doc);
             curveKey_ = hovered;
             dragGesture_ = doc.newGesture();
             doc.sealHistory();
@@ -621,7 +648,7 @@ private:
     FileDialog dialog_;
     bool playing_ = false, loop_ = true, onion_ = false, showCurves_ = false;
     int fps_ = 30, onionFrames_ = 2, onionStep_ = 3;
-    float speed_ = 1.0f, length_ = 2.0f;
+    float speed_ = 1.0f, length_ = 0.0f;
     bool placed_ = false, opened_ = false;
     std::uint64_t sceneRevision_ = 0;
     // A marker drag on the strip: the keys' time as it is now.
@@ -629,7 +656,7 @@ private:
     float dragFrom_ = 0, menuTime_ = 0;
     std::uint64_t dragGesture_ = 0;
     std::optional<CurveKey> curveKey_, menuKey_;
-    float valueLo_ = -1, valueHi_ = 1;
+    float valueLo_ = -1, valueHi_ = 1, frozenEnd_ = 1;
     Pose ghost_;
     AffineList world_;
 };
