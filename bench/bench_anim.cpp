@@ -106,6 +106,43 @@ void BM_SamplePlainLoop(benchmark::State& state) {
     report(state, joints);
 }
 
+// The least a plain loop can do for linear keys: a binary search per channel, then Eigen's
+// lerp and slerp on the two keys (no segment built, no cursor).
+void BM_SampleNaiveLinear(benchmark::State& state) {
+    const int joints = static_cast<int>(state.range(0));
+    const Case& c = testCase(joints, Interpolation::Linear);
+    Pose pose = Pose::rest(c.skeleton);
+    float t = 0;
+    const auto around = [](const std::vector<float>& times, float time, int& i, float& u) {
+        i = segmentIndex(times, time);
+        if (i + 1 >= static_cast<int>(times.size()) || time <= times[i]) {
+            u = 0;
+            if (i + 1 >= static_cast<int>(times.size())) --i, u = 1;
+            return;
+        }
+        u = (time - times[i]) / (times[i + 1] - times[i]);
+    };
+    for (auto _ : state) {
+        for (const JointTrack& track : c.clip->tracks) {
+            int i;
+            float u;
+            around(track.rotation.times, t, i, u);
+            const auto& r = track.rotation.values;
+            pose[track.joint].rotation = i < 0 ? r[0] : r[i].slerp(u, r[i + 1]);
+            if (!track.translation.empty()) {
+                around(track.translation.times, t, i, u);
+                const auto& v = track.translation.values;
+                pose[track.joint].translation = i < 0 ? v[0] : Vec3(v[i] + u * (v[i + 1] - v[i]));
+            }
+        }
+        benchmark::DoNotOptimize(pose.local.data());
+        t += kStep;
+        if (t >= kSeconds) t -= kSeconds;
+    }
+    report(state, joints);
+}
+BENCHMARK(BM_SampleNaiveLinear)->Arg(18)->Arg(1000)->ArgName("joints");
+
 void sampleArgs(benchmark::internal::Benchmark* b) {
     for (int joints : {18, 1000})
         for (Interpolation how : {Interpolation::Linear, Interpolation::Spline}) b->Args({joints, static_cast<int>(how)});

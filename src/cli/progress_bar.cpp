@@ -22,10 +22,10 @@ void ProgressBar::update(int done) {
     open_ = true;
 }
 
-void ProgressBar::finish(const std::string& result) {
+void ProgressBar::finish(const std::string& detail, const std::string& result) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const int n = std::fprintf(stderr, "\r%s: %d %s in %.2f s (%.1f %s/s)%s", label_.c_str(), total_, unit_.c_str(), seconds,
-                               seconds > 0 ? total_ / seconds : 0.0, unit_.c_str(), result.c_str());
+    const int n = std::fprintf(stderr, "\r%s: %d %s in %.2f s (%.1f %s/s%s)%s", label_.c_str(), total_, unit_.c_str(), seconds,
+                               seconds > 0 ? total_ / seconds : 0.0, unit_.c_str(), detail.c_str(), result.c_str());
     std::fprintf(stderr, "%s\n", std::string(static_cast<std::size_t>(std::max(0, width_ - n)), ' ').c_str());  // over the bar's tail
     open_ = false;
 }

@@ -13,8 +13,8 @@ public:
     ProgressBar(std::string label, int total, std::string unit);
     // `done` of the total are finished.
     void update(int done);
-    // Ends the bar's line: "render: 60 frames in 2.1 s (28.6 frames/s) -> OUT".
-    void finish(const std::string& result);
+    // Ends the bar's line: "render: 60 frames in 2.1 s (28.6 frames/s<detail>)<result>".
+    void finish(const std::string& detail, const std::string& result);
     // Ends the bar's line without a result (on failure), so an error message starts afresh.
     ~ProgressBar();
 

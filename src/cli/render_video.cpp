@@ -1,6 +1,8 @@
 #include "cli/render_video.hpp"
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "cli/progress_bar.hpp"
 #include "core/anim/scene_player.hpp"
@@ -58,19 +60,31 @@ void writeVideo(const std::string& output, Scene& scene, const std::vector<float
     std::unique_ptr<video::VideoWriter> writer;  // opened at the first frame, whose size it takes
     int width = 0, height = 0;
     ProgressBar bar("render", static_cast<int>(times.size()), "frames");
+    // Where the time goes: posing and drawing (sample, skin, GL, read back) or encoding.
+    using Clock = std::chrono::steady_clock;
+    Clock::duration drawing{}, encoding{};
     for (std::size_t i = 0; i < times.size(); ++i) {
+        const auto t0 = Clock::now();
         player.apply(scene, times[i]);
         const render::Image image = draw();
+        const auto t1 = Clock::now();
         if (!writer) {
             width = image.width, height = image.height;
             writer = std::make_unique<video::VideoWriter>(output, width, height, fps);
         }
         if (image.width != width || image.height != height) throw std::runtime_error(output + ": the frames changed size");
         writer->addFrame(image.rgba.data());
+        drawing += t1 - t0;
+        encoding += Clock::now() - t1;
         bar.update(static_cast<int>(i) + 1);
     }
+    const auto t2 = Clock::now();
     writer->finish();
-    bar.finish(" -> " + output);
+    encoding += Clock::now() - t2;
+    char split[96];
+    std::snprintf(split, sizeof split, ", drawing %.2f s, encoding %.2f s", std::chrono::duration<double>(drawing).count(),
+                  std::chrono::duration<double>(encoding).count());
+    bar.finish(split, " -> " + output);
 }
 
 }  // namespace marionette::cli
