@@ -121,7 +121,8 @@ void run(const RenderArgs& args) {
     render::OrbitCamera camera;
     camera.yaw = 0.35f;
     camera.pitch = 0.15f;
-    camera.frame(merge(sceneRestBounds(scene), video ? animationBounds(scene, frameTimes) : scenePosedBounds(scene)), first.aspect());
+    // A video frames every pose it plays (the rest pose is never shown in it).
+    camera.frame(video ? animationBounds(scene, frameTimes) : merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 

@@ -41,6 +41,7 @@ std::vector<float> videoFrameTimes(float from, float to, double fps, bool loop) 
 
 Bounds animationBounds(Scene& scene, const std::vector<float>& times) {
     ScenePlayer player;
+    player.apply(scene, times.empty() ? 0.0f : times.front());
     Bounds b = scenePosedBounds(scene);
     const std::size_t step = std::max<std::size_t>(1, times.size() / 120);
     for (std::size_t i = 0; i < times.size(); i += step) {
