@@ -12,3 +12,6 @@ target_compile_definitions(bench_io PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE
 add_executable(bench_deformers bench_deformers.cpp)
 target_link_libraries(bench_deformers PRIVATE marionette_core benchmark::benchmark)
 target_compile_definitions(bench_deformers PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+add_executable(bench_anim bench_anim.cpp)
+target_link_libraries(bench_anim PRIVATE marionette_core benchmark::benchmark)
+target_compile_definitions(bench_anim PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")

@@ -127,12 +127,13 @@ void printText(const Character& c, const MetricsArgs& args, const MetricsBasis& 
 }
 
 void run(const MetricsArgs& args) {
-    const CharacterPtr c = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    const CharacterPtr c = pickCharacter(asset, args.model.spec());
     printWarnings(*c);
     if (!c->hasMesh()) throw CLI::ValidationError("MODEL", c->name + " has no mesh to measure");
     const auto basis = metricsBasis(*c);
     Instance instance(c);
-    instance.setPose(args.pose.resolve(*c));
+    instance.setPose(args.pose.resolve(asset, c));
     instance.setCorrectives(args.psd.load(c));
 
     std::vector<const SkinningMethod*> methods;

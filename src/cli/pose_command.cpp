@@ -1,4 +1,4 @@
-// `marionette pose MODEL --pose POSE -o OUT.obj`: the skinned mesh as OBJ.
+// `marionette pose MODEL [--pose POSE | --anim FILE --time T] -o OUT.obj`: the skinned mesh as OBJ.
 #include <cstdio>
 
 #include "cli/commands.hpp"
@@ -28,10 +28,11 @@ void addPoseCommand(CLI::App& app) {
     args->psd.add(*cmd);
     cmd->add_option("-o,--output", args->output, "Output .obj")->required();
     cmd->final_callback([args] {
-        const CharacterPtr c = args->model.load();
+        const Asset asset = args->model.loadAsset();
+        const CharacterPtr c = pickCharacter(asset, args->model.spec());
         Instance instance(c);
         instance.method = &methodFromId(args->method);
-        instance.setPose(args->pose.resolve(*c));
+        instance.setPose(args->pose.resolve(asset, c));
         instance.setCorrectives(args->psd.load(c));
         printWarnings(*c);
         writeObj(args->output, instance.positions(), c->mesh.triangles,
