@@ -7,3 +7,8 @@ target_link_libraries(bench_skinning PRIVATE marionette_core benchmark::benchmar
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE marionette_core benchmark::benchmark)
 target_compile_definitions(bench_io PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+
+add_executable(bench_meshik bench_meshik.cpp)
+target_link_libraries(bench_meshik PRIVATE marionette_core benchmark::benchmark)
+target_include_directories(bench_meshik PRIVATE ${PROJECT_SOURCE_DIR}/tests/meshik)
+target_compile_definitions(bench_meshik PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
