@@ -14,6 +14,7 @@ const Subcommand kSubcommands[] = {
     {"weights", addWeightsCommand},
     {"check", addCheckCommand},
     {"bench", addBenchCommand},
+    {"meshik", addMeshIkCommand},
 #ifdef MARIONETTE_HAVE_VIEWER
     {"view", addViewerCommands},
 #endif
