@@ -5,7 +5,11 @@
 // factored again on every update: what reusing the factor per handle set saves.
 #include <benchmark/benchmark.h>
 
+#include <Eigen/SparseCholesky>
 #include <cmath>
+#include <array>
+#include <map>
+#include <utility>
 
 #include "core/io/asset_spec.hpp"
 #include "core/meshik/meshik_solver.hpp"
@@ -63,6 +67,58 @@ const Setup& model1() {
     return s;
 }
 
+// Each triangle split in four at its edge midpoints (no smoothing): the same surface with
+// four times the triangles. Applied to the rest and to every example alike, so they keep
+// one connectivity.
+struct Subdivision {
+    std::vector<Triangle> triangles;
+    std::vector<std::array<std::uint32_t, 2>> midpoints;  // the edge each new vertex halves
+};
+Subdivision subdivide(int vertexCount, const std::vector<Triangle>& triangles) {
+    Subdivision s;
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> edges;
+    auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
+        const auto key = std::minmax(a, b);
+        const auto [it, fresh] = edges.emplace(key, static_cast<std::uint32_t>(vertexCount + s.midpoints.size()));
+        if (fresh) s.midpoints.push_back({a, b});
+        return it->second;
+    };
+    for (const Triangle& t : triangles) {
+        const std::uint32_t ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+        s.triangles.push_back({t[0], ab, ca});
+        s.triangles.push_back({ab, t[1], bc});
+        s.triangles.push_back({ca, bc, t[2]});
+        s.triangles.push_back({ab, bc, ca});
+    }
+    return s;
+}
+std::vector<Vec3> subdivided(const Subdivision& s, std::vector<Vec3> positions) {
+    for (const auto& [a, b] : s.midpoints) positions.push_back(0.5f * (positions[a] + positions[b]));
+    return positions;
+}
+
+// Model1 subdivided once: 53,338 vertices with a character's connectivity.
+const Setup& model1Subdivided() {
+    static const Setup s = [] {
+        const Setup& coarse = model1();
+        const Mesh& mesh = coarse.character->mesh;
+        const Subdivision sub = subdivide(mesh.vertexCount(), mesh.triangles);
+        auto c = std::make_shared<Character>();
+        c->name = "Model1 subdivided";
+        c->mesh.positions = subdivided(sub, mesh.positions);
+        c->mesh.triangles = sub.triangles;
+        Setup s;
+        s.character = c;
+        for (const ExampleMesh& e : coarse.examples) s.examples.push_back({e.name, subdivided(sub, e.positions)});
+        s.handles = coarse.handles;  // the original vertices keep their indices
+        s.targets = coarse.targets;
+        s.dragged = coarse.dragged;
+        s.step = coarse.step;
+        return s;
+    }();
+    return s;
+}
+
 // A bar of about `vertices` vertices with nearly equilateral triangles, 4 examples.
 Setup bar(int vertices) {
     Setup s;
@@ -85,6 +141,7 @@ Setup bar(int vertices) {
 
 const Setup& setupFor(const benchmark::State& state) {
     if (state.range(0) == 0) return model1();
+    if (state.range(0) == -1) return model1Subdivided();
     static std::map<std::int64_t, Setup> bars;
     auto it = bars.find(state.range(0));
     if (it == bars.end()) it = bars.emplace(state.range(0), bar(static_cast<int>(state.range(0)))).first;
@@ -92,7 +149,7 @@ const Setup& setupFor(const benchmark::State& state) {
 }
 
 void label(benchmark::State& state, const Setup& s) {
-    state.SetLabel((state.range(0) == 0 ? "Model1 " : "bar ") + std::to_string(s.character->mesh.vertexCount()) +
+    state.SetLabel((state.range(0) == 0 ? "Model1 " : state.range(0) < 0 ? "Model1 subdivided " : "bar ") + std::to_string(s.character->mesh.vertexCount()) +
                    " vertices, " + std::to_string(s.examples.size()) + " examples");
     state.counters["vertices"] = s.character->mesh.vertexCount();
 }
@@ -137,8 +194,41 @@ void dragUpdates(benchmark::State& state, bool refactor) {
 void MeshIkDragUpdate(benchmark::State& state) { dragUpdates(state, false); }
 void MeshIkDragUpdateRefactoring(benchmark::State& state) { dragUpdates(state, true); }
 
+// The back-substitutions of one Gauss-Newton step with 4 examples: 3 (4 + 1) + 3 = 18
+// right-hand sides against Model1's factor, by Eigen's solve (one pass over the factor per
+// column: the plain baseline) and by SparseCholesky's (all columns in one pass).
+Eigen::SparseMatrix<double> model1NormalMatrix() {
+    const Setup& s = model1();
+    const GradientOperator g(s.character->mesh.positions, s.character->mesh.triangles);
+    const ConstraintRegions r = constraintRegions(g, s.handles, {});
+    return g.normalMatrix(r.frameWeights, r.unknown, r.unknownCount);
+}
+void MeshIkBackSubstitutionEigen(benchmark::State& state) {
+    const Eigen::SparseMatrix<double> A = model1NormalMatrix();
+    const Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>> llt(A);
+    const Eigen::MatrixXd b = Eigen::MatrixXd::Random(A.rows(), 18);
+    Eigen::MatrixXd x;
+    for (auto _ : state) {
+        x = llt.solve(b);
+        benchmark::DoNotOptimize(x.data());
+    }
+}
+void MeshIkBackSubstitutionBlocked(benchmark::State& state) {
+    const Eigen::SparseMatrix<double> A = model1NormalMatrix();
+    SparseCholesky factor;
+    factor.factor(A);
+    const RowMatrix b = RowMatrix::Random(A.rows(), 18);
+    RowMatrix x;
+    for (auto _ : state) {
+        factor.solve(b, x);
+        benchmark::DoNotOptimize(x.data());
+    }
+    state.counters["factor_nonzeros"] = static_cast<double>(factor.factorNonZeros());
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
-    b->Arg(0);  // Model1
+    b->Arg(0);   // Model1
+    b->Arg(-1);  // Model1 subdivided
     for (int n : {1000, 2000, 5000, 13336, 25000, 50000}) b->Arg(n);
     b->Unit(benchmark::kMillisecond);
 }
@@ -149,5 +239,7 @@ BENCHMARK(MeshIkPrecompute)->Apply(sizes);
 BENCHMARK(MeshIkFactorize)->Apply(sizes);
 BENCHMARK(MeshIkDragUpdate)->Apply(sizes);
 BENCHMARK(MeshIkDragUpdateRefactoring)->Apply(sizes);
+BENCHMARK(MeshIkBackSubstitutionEigen)->Unit(benchmark::kMillisecond);
+BENCHMARK(MeshIkBackSubstitutionBlocked)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
