@@ -6,8 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <map>
 #include <utility>
 
@@ -149,8 +149,11 @@ const Setup& setupFor(const benchmark::State& state) {
 }
 
 void label(benchmark::State& state, const Setup& s) {
-    state.SetLabel((state.range(0) == 0 ? "Model1 " : state.range(0) < 0 ? "Model1 subdivided " : "bar ") + std::to_string(s.character->mesh.vertexCount()) +
-                   " vertices, " + std::to_string(s.examples.size()) + " examples");
+    state.SetLabel((state.range(0) == 0  ? "Model1 "
+                    : state.range(0) < 0 ? "Model1 subdivided "
+                                         : "bar ") +
+                   std::to_string(s.character->mesh.vertexCount()) + " vertices, " + std::to_string(s.examples.size()) +
+                   " examples");
     state.counters["vertices"] = s.character->mesh.vertexCount();
 }
 

@@ -68,13 +68,16 @@ void run(const MeshIkArgs& a) {
     if (fromFiles && a.examples.empty())
         throw CLI::ValidationError("--examples", "--rest needs its examples: --examples E1.obj E2.obj ...");
     if (fromFiles && !a.examplePoses.empty())
-        throw CLI::ValidationError("--example-poses", "give either --rest with --examples, or MODEL with --example-poses");
+        throw CLI::ValidationError("--example-poses",
+                                   "give either --rest with --examples, or MODEL with --example-poses");
     if (fromFiles && (!a.model.model.empty() || !a.model.skel.empty() || !a.model.mesh.empty()))
         throw CLI::ValidationError("--rest", "--rest and --examples replace MODEL: give one or the other");
     if (!fromFiles && !a.examples.empty())
-        throw CLI::ValidationError("--examples", "--examples are OBJ files with the connectivity of a --rest mesh: give --rest");
+        throw CLI::ValidationError("--examples",
+                                   "--examples are OBJ files with the connectivity of a --rest mesh: give --rest");
     if (!fromFiles && a.examplePoses.empty())
-        throw CLI::ValidationError("meshik", "give --rest REST.obj --examples E1.obj ..., or MODEL --example-poses P1.pose ...");
+        throw CLI::ValidationError("meshik",
+                                   "give --rest REST.obj --examples E1.obj ..., or MODEL --example-poses P1.pose ...");
 
     const auto start = Clock::now();
     const Examples in = loadExamples(a);
@@ -144,8 +147,8 @@ void run(const MeshIkArgs& a) {
     std::printf("wrote %s: %d vertices, %zu handles, %zu frozen; weights", a.output.c_str(), n, handles.size(),
                 frozen.size());
     for (double w : solver.weights()) std::printf(" %.4f", w);
-    std::printf("; %d iterations%s, residual %.3g, %.3f s\n", report.iterations, report.converged ? "" : " (not converged)",
-                report.residual, totalSeconds);
+    std::printf("; %d iterations%s, residual %.3g, %.3f s\n", report.iterations,
+                report.converged ? "" : " (not converged)", report.residual, totalSeconds);
 }
 
 }  // namespace
@@ -157,20 +160,23 @@ void addMeshIkCommand(CLI::App& app) {
     a->model.add(*cmd, false);
     cmd->add_option("--rest", a->rest, "Rest mesh (.obj): the reference of the examples (instead of MODEL)")
         ->check(CLI::ExistingFile);
-    cmd->add_option("--examples", a->examples, "Example meshes (.obj), each with the rest mesh's vertices and triangles")
+    cmd->add_option("--examples", a->examples,
+                    "Example meshes (.obj), each with the rest mesh's vertices and triangles")
         ->expected(1, -1);
     cmd->add_option("--example-poses", a->examplePoses,
                     "Poses of MODEL (.pose) whose skinned meshes are the examples (instead of --rest/--examples)")
         ->expected(1, -1);
     addMethodOption(*cmd, a->method, "Skinning method for --example-poses");
-    cmd->add_option("--handles", a->handles, "Handles: one 'VERTEX X Y Z' line each (0-based vertex, target; # comments)")
+    cmd->add_option("--handles", a->handles,
+                    "Handles: one 'VERTEX X Y Z' line each (0-based vertex, target; # comments)")
         ->required();
     cmd->add_option("--freeze", a->freeze, "Vertices to hold where they are (0-based indices; # comments)");
     cmd->add_option("--iterations", a->iterations, "Most Gauss-Newton iterations")
         ->capture_default_str()
         ->check(CLI::Range(0, 10000));
     cmd->add_flag("--json", a->json, "Print the weights, iterations, residual and time as JSON");
-    cmd->add_option("-o,--output", a->output, "Output .obj (the rest mesh's vertex order, 9 significant digits)")->required();
+    cmd->add_option("-o,--output", a->output, "Output .obj (the rest mesh's vertex order, 9 significant digits)")
+        ->required();
     cmd->final_callback([a] { run(*a); });
 }
 

@@ -5,5 +5,6 @@ marionette_add_gtest(meshik_tests
     features_test.cpp
     meshik_solver_test.cpp
     handles_file_test.cpp
+    meshik_session_test.cpp
   LIBS marionette_core)
 marionette_add_shell_test(meshik_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/meshik_cli_test.sh)

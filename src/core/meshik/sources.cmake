@@ -10,4 +10,6 @@ target_sources(marionette_core PRIVATE
   meshik/meshik_solver.cpp
   meshik/example_sources.cpp
   meshik/handles_file.cpp
+  meshik/vertex_picking.cpp
+  meshik/meshik_session.cpp
 )
