@@ -432,10 +432,13 @@ private:
         ImGui::Separator();
         const meshik::SolveReport& r = session_->lastReport();
         if (drags_ > 0 || dragging_) {
+            // The time is one frame's update (one step); the steps and the residual are the
+            // last solve's: a frame's while dragging, the few more steps of the release after.
+            ImGui::Text("update %.1f ms a frame", updateMs_);
             if (session_->spaceNames().size() == 1)
-                ImGui::Text("last update %.1f ms (one example: linear), residual %.3g", updateMs_, r.residual);
+                ImGui::Text("one example (linear), residual %.3g", r.residual);
             else
-                ImGui::Text("last update %.1f ms (%d step%s), residual %.3g", updateMs_, r.iterations,
+                ImGui::Text("%s: %d step%s, residual %.3g", dragging_ ? "this frame" : "on release", r.iterations,
                             r.iterations == 1 ? "" : "s", r.residual);
         }
         const bool edited = ours(&ctx.document.instance(instance_).character());
