@@ -1,7 +1,7 @@
 // The viewer's mesh IK tool through the Tool interface, without a window: a click makes a
-// handle, a drag moves the mesh and is one undoable edit, undo gives the mesh back to the
-// tool, and "back to the skinned mesh" is an edit too. The window test (meshik_window_test.sh)
-// drives the same tool with real input.
+// handle, a box makes one handle of many vertices, a drag moves the mesh and is one undoable
+// edit, and undo gives the mesh back to the tool. The window test (tests/app/
+// meshik_window_test.sh) drives the same tool with real input.
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
@@ -109,6 +109,47 @@ TEST_F(MeshIkToolTest, ADragIsOneUndoableEdit) {
     EXPECT_LT(std::abs(again[tip].x() - before[tip].x()), 0.05f);
     EXPECT_GT(again[tip].y() - before[tip].y(), 0.1f);
     ASSERT_TRUE(doc_.redo() == false);  // the new drag dropped the undone one
+}
+TEST_F(MeshIkToolTest, ABoxMakesOneHandleWhoseVerticesMoveAsOne) {
+    ToolContext ctx = context();
+    tool_->onKey(ctx, tool_->keys()[0].action);
+    frame();
+    const std::vector<Vec3> before = doc_.instance(0).positions();
+    Vec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+    for (int v = 0; v < int(before.size()); ++v) {
+        lo = lo.cwiseMin(screenOf(v));
+        hi = hi.cwiseMax(screenOf(v));
+    }
+    // Pin the base with a click, then shift+ctrl+drag a box over the top sixth of the bar.
+    const Vec2 b = screenOf(0);
+    ASSERT_TRUE(send(InputEvent::Button, b.x(), b.y(), true));
+    send(InputEvent::Button, b.x(), b.y(), false);
+    const float boxBottom = lo.y() + (hi.y() - lo.y()) / 6;
+    ASSERT_TRUE(send(InputEvent::Button, lo.x() - 10, lo.y() - 10, true, GLFW_MOD_CONTROL | GLFW_MOD_SHIFT));
+    send(InputEvent::Move, hi.x() + 10, boxBottom);
+    frame();
+    send(InputEvent::Button, hi.x() + 10, boxBottom, false);
+    frame();
+    EXPECT_FALSE(doc_.history().canUndo()) << "a box edits nothing";
+
+    // Drag the box's vertex nearest the eye: the whole group moves with it.
+    int grabbed = -1;
+    for (int v = 0; v < int(before.size()); ++v)
+        if (screenOf(v).y() < boxBottom - 2 &&
+            (grabbed < 0 || (before[v] - panes_.front().eye()).norm() < (before[grabbed] - panes_.front().eye()).norm()))
+            grabbed = v;
+    ASSERT_GE(grabbed, 0);
+    dragVertex(grabbed, 90, 0);
+    ASSERT_TRUE(doc_.history().canUndo());
+    const std::vector<Vec3>& after = doc_.instance(0).positions();
+    const Vec3 moved = after[grabbed] - before[grabbed];
+    ASSERT_GT(moved.norm(), 0.2f);
+    int together = 0;
+    for (int v = 0; v < int(before.size()); ++v)
+        if ((after[v] - before[v] - moved).norm() < 1e-4f * moved.norm()) ++together;
+    EXPECT_GE(together, 8) << "the box's seen vertices are one handle";
+    EXPECT_LT(together, int(before.size()) / 4) << "the rest of the bar bends; it does not follow rigidly";
+    EXPECT_LT((after[0] - before[0]).norm(), 1e-5f) << "the base's handle holds";
 }
 }  // namespace
 }  // namespace marionette::app
