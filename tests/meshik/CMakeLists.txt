@@ -9,7 +9,8 @@ marionette_add_gtest(meshik_tests
   LIBS marionette_core)
 marionette_add_shell_test(meshik_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/meshik_cli_test.sh)
 
-# The viewer's mesh IK tool, headless (the Tool interface) and in the real window under Xvfb.
+# The viewer's mesh IK tool, headless through the Tool interface (tests/app/meshik_window_test.sh
+# drives it in the real window under Xvfb).
 if(MARIONETTE_GUI)
   marionette_add_gtest(meshik_tool_tests SOURCES mesh_ik_tool_test.cpp LIBS marionette_app)
 endif()
