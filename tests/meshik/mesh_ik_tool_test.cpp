@@ -110,6 +110,28 @@ TEST_F(MeshIkToolTest, ADragIsOneUndoableEdit) {
     EXPECT_GT(again[tip].y() - before[tip].y(), 0.1f);
     ASSERT_TRUE(doc_.redo() == false);  // the new drag dropped the undone one
 }
+TEST_F(MeshIkToolTest, KeysWaitForTheEndOfADrag) {
+    ToolContext ctx = context();
+    tool_->onKey(ctx, tool_->keys()[0].action);
+    frame();
+    const Vec2 tip = screenOf(bar_->mesh.vertexCount() - 1);
+    auto key = [&] {
+        InputEvent e{InputEvent::Key};
+        e.code = GLFW_KEY_Z;
+        e.mods = GLFW_MOD_CONTROL;
+        e.pressed = true;
+        return tool_->onInput(ctx, e);
+    };
+    EXPECT_FALSE(key()) << "not dragging: ctrl+z is the viewer's";
+    ASSERT_TRUE(send(InputEvent::Button, tip.x(), tip.y(), true));
+    send(InputEvent::Move, tip.x() + 40, tip.y());
+    frame();
+    EXPECT_TRUE(key()) << "an undo in the middle of a drag";
+    send(InputEvent::Button, tip.x() + 40, tip.y(), false);
+    frame();
+    EXPECT_FALSE(key());
+}
+
 TEST_F(MeshIkToolTest, ABoxMakesOneHandleWhoseVerticesMoveAsOne) {
     ToolContext ctx = context();
     tool_->onKey(ctx, tool_->keys()[0].action);

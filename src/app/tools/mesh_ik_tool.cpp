@@ -127,6 +127,9 @@ public:
             moveTo(ctx, e);
             return true;
         }
+        // Keys wait for the release: an undo in the middle of a drag would take back the
+        // drag's frames so far while the next frame makes them again.
+        if (e.kind == InputEvent::Key && (dragging_ || boxing_)) return true;
         return false;
     }
 
