@@ -15,3 +15,7 @@ target_compile_definitions(bench_deformers PRIVATE MARIONETTE_COURSE_DATA="${MAR
 add_executable(bench_anim bench_anim.cpp)
 target_link_libraries(bench_anim PRIVATE marionette_core benchmark::benchmark)
 target_compile_definitions(bench_anim PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+add_executable(bench_meshik bench_meshik.cpp)
+target_link_libraries(bench_meshik PRIVATE marionette_core benchmark::benchmark)
+target_include_directories(bench_meshik PRIVATE ${PROJECT_SOURCE_DIR}/tests/meshik)
+target_compile_definitions(bench_meshik PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")

@@ -15,6 +15,7 @@ add_library(marionette_cli_commands STATIC
   sweep_command.cpp
   sweep_plot.cpp
   progress_bar.cpp
+  meshik_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)

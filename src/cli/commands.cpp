@@ -17,6 +17,7 @@ const Subcommand kSubcommands[] = {
     {"bench", addBenchCommand},
     {"metrics", addMetricsCommand},
     {"sweep", addSweepCommand},
+    {"meshik", addMeshIkCommand},
 #ifdef MARIONETTE_HAVE_VIEWER
     {"view", addViewerCommands},
 #endif

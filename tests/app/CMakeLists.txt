@@ -30,3 +30,6 @@ set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 marionette_add_shell_test(timeline_window ${CMAKE_CURRENT_SOURCE_DIR}/timeline_window_test.sh
   ENV ANIM_DATA=${PROJECT_SOURCE_DIR}/tests/anim/data)
 set_tests_properties(timeline_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+# The mesh IK tool in the real window (tests/meshik has its other tests).
+marionette_add_shell_test(meshik_window ${CMAKE_CURRENT_SOURCE_DIR}/meshik_window_test.sh)
+set_tests_properties(meshik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
