@@ -2,36 +2,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "render/color_modes.hpp"
 
 namespace marionette::render {
 
 namespace {
-Vec3 hsvToRgb(float h, float s, float v) {
-    h = h - std::floor(h);
-    const float sector = h * 6.0f;
-    const int i = static_cast<int>(sector) % 6;
-    const float f = sector - std::floor(sector);
-    const float p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-    switch (i) {
-        case 0: return {v, t, p};
-        case 1: return {q, v, p};
-        case 2: return {p, v, t};
-        case 3: return {p, q, v};
-        case 4: return {t, p, v};
-        default: return {v, p, q};
-    }
+// Twelve colors taken from Okabe and Ito's palette and Paul Tol's bright, muted and light
+// schemes (both designed to stay apart for color-blind readers), in an order chosen so that
+// every prefix keeps its colors as far apart as it can: CIELAB distance at least 14 between
+// any two of the twelve, for normal vision and for simulated protanopia, deuteranopia and
+// tritanopia (Machado et al. 2009). tests/render/joint_palette_test.cpp checks it. Colors
+// darker than L* 40 were left out: they lose the mesh's shading.
+constexpr unsigned kJointPalette[] = {
+    0xCC79A7,  // reddish purple (Okabe-Ito)
+    0xCC3311,  // red (Tol vibrant)
+    0xF0E442,  // yellow (Okabe-Ito)
+    0x99DDFF,  // light cyan (Tol light)
+    0x0077BB,  // blue (Tol vibrant)
+    0xEE6677,  // red (Tol bright)
+    0xAAAA00,  // olive (Tol light)
+    0xAA3377,  // purple (Tol bright)
+    0x77AADD,  // light blue (Tol light)
+    0xFFAABB,  // pink (Tol light)
+    0xEE8866,  // orange (Tol light)
+    0x228833,  // green (Tol bright)
+};
+
+Vec3 fromHex(unsigned rgb) {
+    return Vec3(float((rgb >> 16) & 0xFF), float((rgb >> 8) & 0xFF), float(rgb & 0xFF)) / 255.0f;
 }
 }  // namespace
 
+int jointPaletteSize() { return int(std::size(kJointPalette)); }
+
 Vec3 jointColor(int joint, int /*jointCount*/) {
-    // Golden-ratio steps around the hue circle never repeat and keep consecutive joints
-    // (often parent and child) far apart; alternating value keeps close hues apart too.
-    constexpr float kGolden = 0.6180340f;
-    const float hue = std::fmod(0.05f + joint * kGolden, 1.0f);
-    const float value = (joint % 2 == 0) ? 0.95f : 0.75f;
-    return hsvToRgb(hue, 0.85f, value);
+    // Consecutive joints (often parent and child) get colors far apart; past twelve joints
+    // the palette repeats (the legend names each joint).
+    const int n = jointPaletteSize();
+    return fromHex(kJointPalette[((joint % n) + n) % n]);
 }
 
 Vec3 heatColor(float t) {

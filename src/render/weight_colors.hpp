@@ -10,9 +10,11 @@
 
 namespace marionette::render {
 
-// Joint j's own hue among `jointCount`: hues spread around the color wheel so neighbours in
-// index order differ strongly (golden-ratio steps), full saturation, bright.
+// Joint j's own color, from a palette built to stay distinct for color-blind viewers too
+// (weight_colors.cpp); neighbours in index order differ most. It repeats every
+// jointPaletteSize() joints.
 Vec3 jointColor(int joint, int jointCount);
+int jointPaletteSize();
 // 0 -> dark blue, 0.5 -> green/yellow, 1 -> red (a perceptually ordered "jet"-like ramp).
 Vec3 heatColor(float t);
 // Influence counts 1..maxCount mapped onto the heat ramp (1 = blue, maxCount = red).

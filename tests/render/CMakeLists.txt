@@ -11,6 +11,7 @@ marionette_add_gtest(render_tests
     camera_test.cpp
     skeleton_geometry_test.cpp
     weight_colors_test.cpp
+    joint_palette_test.cpp
     image_test.cpp
     offscreen_render_test.cpp
   LIBS marionette_render
