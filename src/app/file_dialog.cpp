@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include "app/ui_probe.hpp"
+
 namespace marionette::app {
 
 namespace fs = std::filesystem;
@@ -29,6 +31,7 @@ void FileDialog::open(FileDialogPurpose purpose, const std::string& initialPath)
 void FileDialog::close() {
     open_ = false;
     error_.clear();
+    replacing_.clear();
 }
 
 void FileDialog::setDirectory(const std::string& directory) { listing_ = listDirectory(directory, extensions()); }
@@ -51,7 +54,7 @@ const std::vector<std::string>& FileDialog::extensions() const {
     }
 }
 
-std::optional<std::string> FileDialog::draw() {
+std::optional<std::string> FileDialog::draw(UiProbe* probe) {
     if (!open_ && !popupShown_) return std::nullopt;
     if (justOpened_) {
         ImGui::OpenPopup(title());
@@ -79,12 +82,19 @@ std::optional<std::string> FileDialog::draw() {
         ImGui::TextWrapped("The 3D view as PNG or JPEG, chosen by the extension (.png, .jpg).");
     ImGui::TextDisabled("%s", listing_.directory.c_str());
 
-    const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + (error_.empty() ? 0 : ImGui::GetTextLineHeightWithSpacing() * 2);
+    // The footer holds the message (wrapped at word boundaries, however long), the path and
+    // the buttons; the listing takes what is left.
+    const float wrapWidth = ImGui::GetContentRegionAvail().x;
+    const std::string& message = replacing_.empty() ? error_ : replacing_;
+    const float messageHeight =
+        message.empty() ? 0 : ImGui::CalcTextSize(message.c_str(), nullptr, false, wrapWidth).y + ImGui::GetStyle().ItemSpacing.y + 40;
+    const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + messageHeight;
     ImGui::BeginChild("entries", ImVec2(0, -footer), true);
     if (ImGui::Selectable("../", false, ImGuiSelectableFlags_AllowDoubleClick))
         setDirectory(fs::path(listing_.directory).parent_path().string());
     if (!listing_.error.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", listing_.error.c_str());
     std::string enter;  // a directory clicked this frame; changing the listing mid-loop would invalidate it
+    bool doubleClicked = false;
     for (const auto& e : listing_.entries) {
         const std::string full = (fs::path(listing_.directory) / e.name).string();
         const std::string label = e.isDirectory ? e.name + "/" : e.name;
@@ -93,24 +103,58 @@ std::optional<std::string> FileDialog::draw() {
                 enter = full;
             } else {
                 path_ = full;
-                if (ImGui::IsMouseDoubleClicked(0)) chosen = path_;
+                doubleClicked = doubleClicked || ImGui::IsMouseDoubleClicked(0);
             }
         }
     }
     if (!enter.empty()) setDirectory(enter);
     ImGui::EndChild();
 
-    if (!error_.empty()) ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
+    if (!replacing_.empty() && path_ != replacing_) replacing_.clear();  // the user typed another name
+    if (!replacing_.empty()) {
+        // Saving over a file that exists: say so, and wait for an answer.
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted((replacing_ + " exists. Replace it?").c_str());
+        ImGui::PopTextWrapPos();
+        if (probe) probe->item("dialog:replace-question");
+        const bool replace = ImGui::Button("Replace", ImVec2(120, 0));
+        if (probe) probe->item("button:replace");
+        ImGui::SameLine();
+        const bool keep = ImGui::Button("Keep it", ImVec2(120, 0));
+        if (probe) probe->item("button:keep");
+        if (replace) chosen = replacing_;
+        if (replace || keep) replacing_.clear();
+    } else if (!error_.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.4f, 0.4f, 1));
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(error_.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::PopStyleColor();
+        if (probe) probe->item("dialog:error");
+    }
     ImGui::SetNextItemWidth(-1);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    if (ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = path_;
-    const bool saving = purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap;
-    if (ImGui::Button(saving ? "Save" : "Open", ImVec2(120, 0))) chosen = path_;
+    bool picked = ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (probe) {
+        probe->item("dialog:path");
+        probe->state("dialog-path", path_);
+    }
+    picked |= ImGui::Button(saving() ? "Save" : "Open", ImVec2(120, 0));
+    if (probe) probe->item("button:ok");
+    picked |= doubleClicked;
+    if (picked) {
+        std::error_code ec;
+        // A save over a file that exists waits for Replace; a folder is never "replaced".
+        if (saving() && !fs::is_directory(path_, ec) && fs::exists(path_, ec)) replacing_ = path_;
+        else chosen = path_;
+    }
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         close();
         ImGui::CloseCurrentPopup();
     }
+    if (probe) probe->state("dialog-window", std::to_string(int(ImGui::GetWindowPos().x)) + " " +
+                                              std::to_string(int(ImGui::GetWindowPos().x + ImGui::GetWindowSize().x)));
     ImGui::EndPopup();
     if (chosen) {
         std::error_code ec;

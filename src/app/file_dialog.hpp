@@ -1,7 +1,8 @@
 // A small modal file browser in ImGui: a path field, the current directory's folders and
 // matching files, OK and Cancel. The dialog only picks a path; the caller tries to use it
 // and either closes the dialog or shows the error in it (the dialog stays open, so the user
-// can fix the path).
+// can fix the path). Saving over a file that exists asks first, inside the dialog: the path
+// is returned only once the user chose Replace.
 #pragma once
 
 #include <optional>
@@ -9,6 +10,10 @@
 #include <vector>
 
 #include "app/directory_listing.hpp"
+
+namespace marionette::app {
+class UiProbe;
+}
 
 namespace marionette::app {
 
@@ -22,8 +27,11 @@ public:
     FileDialogPurpose purpose() const { return purpose_; }
     void showError(std::string message) { error_ = std::move(message); }
 
-    // Call once a frame; returns the chosen path in the frame the user confirms it.
-    std::optional<std::string> draw();
+    // Call once a frame; returns the chosen path in the frame the user confirms it. The probe
+    // (may be null) names the dialog's widgets for tests.
+    std::optional<std::string> draw(UiProbe* probe = nullptr);
+    // A file that exists is waiting for Replace or Cancel.
+    bool askingToReplace() const { return !replacing_.empty(); }
 
 private:
     void setDirectory(const std::string& directory);
@@ -34,7 +42,10 @@ private:
     bool justOpened_ = false;
     bool popupShown_ = false;  // ImGui still has the popup open (it is closed from inside it)
     FileDialogPurpose purpose_ = FileDialogPurpose::OpenModel;
+    bool saving() const { return purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap; }
+
     std::string path_;  // what the field holds
+    std::string replacing_;  // a chosen path that exists, until Replace or Cancel
     DirectoryListing listing_;
     std::string error_;
 };

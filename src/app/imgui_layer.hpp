@@ -3,6 +3,8 @@
 // input callbacks must be set before an ImGuiLayer is made.
 #pragma once
 
+#include <vector>
+
 struct GLFWwindow;
 
 namespace marionette::app {
@@ -14,9 +16,17 @@ public:
     ImGuiLayer(const ImGuiLayer&) = delete;
     ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
+    // A key went down (from the window's key callback). Dear ImGui 1.86 reads key state once
+    // a frame, so a key pressed and released between two frames (a quick tap on a slow
+    // frame) would pass it by; a key noted here is held down for one frame instead.
+    void notePress(int key) { pressed_.push_back(key); }
     void beginFrame();
     // Draws what the frame's ImGui calls made, over whatever is in the framebuffer.
     void endFrame();
+
+private:
+    std::vector<int> pressed_;  // since the last frame
+    std::vector<int> held_;     // held down for ImGui this frame though already released
 };
 
 }  // namespace marionette::app

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupsExceptModals: Esc closes an open menu
 
 #include <cmath>
 
@@ -56,6 +57,7 @@ void ViewerApp::installCallbacks() {
     glfwSetWindowUserPointer(w, this);
     glfwSetKeyCallback(w, [](GLFWwindow* w, int key, int, int action, int mods) {
         ViewerApp& app = from(w);
+        if (action == GLFW_PRESS && app.imgui_) app.imgui_->notePress(key);
         if (action != GLFW_RELEASE) app.events_.push_back({InputEvent::Key, key, mods, true, app.cursorX_, app.cursorY_});
         app.framesToDraw_ = 3;
     });
@@ -135,7 +137,11 @@ void ViewerApp::handleInput() {
     for (const InputEvent& e : events) {
         switch (e.kind) {
             case InputEvent::Key: {
-                if (io.WantCaptureKeyboard || modal) break;  // typed into a field, or a dialog is up
+                if (io.WantCaptureKeyboard || modal) break;  // typed into a field, or a dialog is up (it handles Esc)
+                if (e.code == GLFW_KEY_ESCAPE && e.mods == 0) {
+                    escape();
+                    break;
+                }
                 if (routeToTools(e)) break;
                 const auto bound = findKey(keys_, e.code, e.mods);
                 if (!bound) break;
@@ -181,6 +187,17 @@ void ViewerApp::handleInput() {
                 break;
         }
     }
+}
+
+// Esc closes what is open, the innermost first, and does nothing else: an open menu or popup,
+// then whatever a tool is in the middle of (it consumes Esc), then the Help window.
+void ViewerApp::escape() {
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+        ImGui::ClosePopupsExceptModals();
+        return;
+    }
+    if (routeToTools({InputEvent::Key, GLFW_KEY_ESCAPE, 0, true, cursorX_, cursorY_})) return;
+    if (helpOpen_) helpOpen_ = false;
 }
 
 void ViewerApp::perform(ViewerAction action) {
@@ -233,8 +250,7 @@ void ViewerApp::run() {
 ScreenRect ViewerApp::sceneArea() const {
     int ww = 1, wh = 1;
     glfwGetWindowSize(window_.handle(), &ww, &wh);
-    return {panelWidth_, menuHeight_, std::max(panelWidth_ + 1.0f, float(ww)),
-            std::max(menuHeight_ + 1.0f, float(wh) - statusHeight_)};
+    return {panelWidth_, menuHeight_, std::max(panelWidth_ + 1.0f, float(ww)), std::max(menuHeight_ + 1.0f, float(wh))};
 }
 
 void ViewerApp::layoutPanes() {

@@ -10,6 +10,7 @@
 // panel, never reaches the tools or the 3D view).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -51,6 +52,7 @@ private:
     void handleInput();
     bool routeToTools(const InputEvent& e);
     void perform(ViewerAction action);
+    void escape();
     void layoutPanes();
     ScreenRect sceneArea() const;  // where the panes go, window coordinates
     void drawScene();
@@ -87,6 +89,7 @@ private:
     std::vector<std::unique_ptr<Tool>> tools_;
     std::vector<BoundKey> keys_;  // the viewer's and every tool's, in that order
     std::vector<PaneView> panes_;  // as last laid out: what the user sees
+    std::map<const Tool*, float> sectionHeights_;  // each side-panel section's height last frame
 
     FileDialog fileDialog_;
     std::optional<Deferred> confirm_;    // the unsaved-changes question is open
@@ -97,7 +100,6 @@ private:
     std::vector<std::string> droppedFiles_;
     std::string lastTitle_;
     float menuHeight_ = 0;    // window units, measured each frame
-    float statusHeight_ = 0;  // likewise
     float panelWidth_ = 330;
     bool quit_ = false;
 

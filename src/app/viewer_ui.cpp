@@ -100,7 +100,7 @@ void ViewerApp::drawMenuBar() {
 void ViewerApp::drawSidePanel() {
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + menuHeight_));
-    ImGui::SetNextWindowSize(ImVec2(panelWidth_, vp->Size.y - menuHeight_ - statusHeight_));
+    ImGui::SetNextWindowSize(ImVec2(panelWidth_, vp->Size.y - menuHeight_));
     ImGui::Begin("panel", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoBringToFrontOnFocus);
@@ -112,15 +112,27 @@ void ViewerApp::drawSidePanel() {
                             c.mesh.triangleCount());
     }
     ToolContext ctx = context();
-    for (const auto& t : tools_) {
-        if (t->panelPlace() != PanelPlace::SidePanel || !t->open) continue;
+    std::vector<Tool*> sections;
+    for (const auto& t : tools_)
+        if (t->panelPlace() == PanelPlace::SidePanel && t->open) sections.push_back(t.get());
+    for (std::size_t k = 0; k < sections.size(); ++k) {
+        Tool* t = sections[k];
+        // What the sections after this one took last frame (header and content), so a tool
+        // can size a list to the space left without pushing them out of the panel.
+        ctx.spaceBelow = 0;
+        for (std::size_t later = k + 1; later < sections.size(); ++later) {
+            const auto it = sectionHeights_.find(sections[later]);
+            ctx.spaceBelow += it != sectionHeights_.end() ? it->second : ImGui::GetFrameHeightWithSpacing();
+        }
         if (t->reveal) {
             ImGui::SetNextItemOpen(true);
             t->reveal = false;
         }
-        ImGui::PushID(t.get());
+        const float top = ImGui::GetCursorPosY();
+        ImGui::PushID(t);
         if (ImGui::CollapsingHeader(t->name(), t->startsExpanded() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) t->drawPanel(ctx);
         ImGui::PopID();
+        sectionHeights_[t] = ImGui::GetCursorPosY() - top;
     }
     ImGui::End();
 }
@@ -172,32 +184,34 @@ void ViewerApp::drawHelpWindow() {
     ImGui::End();
 }
 
+// Messages sit at the bottom of the 3D view, over it: showing or clearing one moves nothing
+// (not the panel's sliders, not the 3D view), however many lines a long error wraps to.
 void ViewerApp::drawStatusBar() {
+    if (status_.empty()) return;
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     const ImGuiStyle& style = ImGui::GetStyle();
-    const float width = vp->Size.x;
-    // As tall as the message, wrapped at word boundaries; one line when there is none.
-    const float textWidth = width - 2 * style.WindowPadding.x - 40;
-    const float textHeight = status_.empty() ? ImGui::GetTextLineHeight()
-                                             : ImGui::CalcTextSize(status_.text().c_str(), nullptr, false, textWidth).y;
-    statusHeight_ = textHeight + 2 * style.WindowPadding.y;
-    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x, vp->Pos.y + vp->Size.y - statusHeight_));
-    ImGui::SetNextWindowSize(ImVec2(width, statusHeight_));
+    const ScreenRect area = sceneArea();
+    const float width = area.width();
+    const bool problem = status_.kind() != StatusLine::Kind::Info;
+    const float textWidth = width - 2 * style.WindowPadding.x - (problem ? 30 : 0);
+    const float height = ImGui::CalcTextSize(status_.text().c_str(), nullptr, false, textWidth).y + 2 * style.WindowPadding.y;
+    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + area.x0, vp->Pos.y + area.y1 - height));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
+    ImGui::SetNextWindowBgAlpha(0.85f);
     ImGui::Begin("status", nullptr,
                  ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
-                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoBringToFrontOnFocus);
-    if (!status_.empty()) {
-        const bool problem = status_.kind() != StatusLine::Kind::Info;
-        if (problem) ImGui::PushStyleColor(ImGuiCol_Text, status_.kind() == StatusLine::Kind::Error ? kErrorColor : kWarningColor);
-        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textWidth);
-        ImGui::TextUnformatted(status_.text().c_str());
-        ImGui::PopTextWrapPos();
-        if (problem) ImGui::PopStyleColor();
-        probe_.item("status");
-        if (problem) {
-            ImGui::SameLine(width - 2 * style.WindowPadding.x - 20);
-            if (ImGui::SmallButton("x")) status_.dismiss();
-        }
+                     ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoSavedSettings |
+                     ImGuiWindowFlags_NoFocusOnAppearing);
+    if (problem) ImGui::PushStyleColor(ImGuiCol_Text, status_.kind() == StatusLine::Kind::Error ? kErrorColor : kWarningColor);
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + textWidth);
+    ImGui::TextUnformatted(status_.text().c_str());  // wrapped at word boundaries
+    ImGui::PopTextWrapPos();
+    if (problem) ImGui::PopStyleColor();
+    probe_.item("status");
+    if (problem) {
+        ImGui::SameLine(width - style.WindowPadding.x - 22);
+        if (ImGui::SmallButton("x")) status_.dismiss();
+        probe_.item("button:dismiss");
     }
     ImGui::End();
 }
@@ -220,7 +234,7 @@ void ViewerApp::drawPaneLabels() {
 // ---- dialogs ----------------------------------------------------------------------------
 
 void ViewerApp::drawDialogs() {
-    if (auto path = fileDialog_.draw()) onFileChosen(*path);
+    if (auto path = fileDialog_.draw(&probe_)) onFileChosen(*path);
 
     if (confirmJustRequested_) {
         ImGui::OpenPopup("Unsaved changes");
@@ -393,13 +407,17 @@ void ViewerApp::recordProbeState() {
     const int active = doc_.activeInstance();
     probe_.state("character", active >= 0 ? doc_.instance(active).character().name : "-");
     probe_.state("modified", doc_.modified() ? "yes" : "no");
-    probe_.state("dialog", confirm_ ? "unsaved" : fileDialog_.isOpen() ? "file" : "none");
+    probe_.state("dialog", confirm_                          ? "unsaved"
+                           : fileDialog_.askingToReplace() ? "replace"
+                           : fileDialog_.isOpen()          ? "file"
+                                                           : "none");
     probe_.state("panes", std::to_string(panes_.size()));
     for (std::size_t i = 0; i < panes_.size(); ++i) probe_.state("pane" + std::to_string(i), panes_[i].label());
     probe_.state("status", status_.empty() ? "-" : status_.text().substr(0, status_.text().find('\n')));
     probe_.state("undo", doc_.history().canUndo() ? doc_.history().undoLabel() : "-");
     probe_.state("redo", doc_.history().canRedo() ? doc_.history().redoLabel() : "-");
     probe_.state("help", helpOpen_ ? "open" : "closed");
+    probe_.state("popup", ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel) ? "open" : "none");
     char camera[128];
     std::snprintf(camera, sizeof camera, "%.4f %.4f %.4f", camera_.yaw, camera_.pitch, camera_.distance);
     probe_.state("camera", camera);

@@ -23,4 +23,9 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
   ENV RUN_VIEWER=${PROJECT_SOURCE_DIR}/scripts/run-viewer.sh)
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
-set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+
+# The panel and state as a new user meets them (Esc, messages, sizes, replacing files, a
+# 200,000-joint chain).
+marionette_add_shell_test(viewer_panel ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel_test.sh)
+set_tests_properties(viewer_panel PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)

@@ -175,9 +175,7 @@ wait_for "^state skinning ${want%%,*}\$" && ok || bad "d did not come round to t
 xdotool mousemove 700 400
 press ctrl+p
 wait_for '^state dialog file' && ok || bad "ctrl+p did not open the save dialog"
-settle  # the popup focuses its path field on its second frame
-press ctrl+a
-xdotool type --delay 20 "$tmp/shot.png"
+dialog_path "$tmp/shot.png"
 press Return
 wait_for '^state dialog none' && ok || bad "the save dialog did not close"
 wait_for '^state status saved ' && ok || bad "no 'saved' status"
@@ -188,9 +186,7 @@ wait_for '^state status saved ' && ok || bad "no 'saved' status"
 printf '0 0 0 -1\n0 1 0 5\n' >"$tmp/bad.skel"
 press ctrl+o
 wait_for '^state dialog file' || true
-settle
-press ctrl+a
-xdotool type --delay 20 "$tmp/bad.skel"
+dialog_path "$tmp/bad.skel"
 press Return
 # The pose is not saved: first the question, then the attempt, which fails.
 wait_for '^state dialog unsaved' && ok || bad "opening a model over an unsaved pose did not ask"

@@ -26,20 +26,24 @@ VIEW=${VIEW:-700x600+380+60}   # a crop inside the 3D view (the panel is 330 wid
 PANEL=${PANEL:-330x620+0+25}   # the side panel
 probe=$tmp/probe
 pid=""  # the viewer
+viewers=0  # each viewer writes its own probe file, so a dying one cannot confuse the next
 
 # under_xvfb "$@": the first time, re-runs the script under a fresh Xvfb and exits with its
 # status; under Xvfb, returns at once.
 under_xvfb() {
   [ -n "${VIEWER_TEST_UNDER_XVFB:-}" ] && return 0
   rm -rf "$tmp"  # exec skips the EXIT trap; the run under Xvfb makes its own
-  exec xvfb-run -a -s "-screen 0 1280x800x24" env VIEWER_TEST_UNDER_XVFB=1 bash "$0" "$@"
+  # No autorepeat: on a loaded machine a key held for a moment could otherwise repeat
+  # (a doubled 'a' from ctrl+a, an extra w) and the test would see keys nobody pressed.
+  exec xvfb-run -a -s "-screen 0 ${SCREEN:-1280x800}x24 -ardelay 600000" env VIEWER_TEST_UNDER_XVFB=1 bash "$0" "$@"
 }
 
 # start_viewer ARGS...: `marionette view ARGS... --size WxH` with the probe on; waits for the
 # first frame and puts the pointer over the 3D view (keyboard focus follows the pointer
 # when there is no window manager). The viewer's stdout and stderr go to $tmp/viewer.out, .err.
 start_viewer() {
-  rm -f "$probe"
+  viewers=$((viewers + 1))
+  probe=$tmp/probe$viewers
   MARIONETTE_VIEWER_PROBE=$probe "$M" view "$@" --size ${W}x${H} >"$tmp/viewer.out" 2>"$tmp/viewer.err" &
   pid=$!
   cleanup_pids+=("$pid")
@@ -84,6 +88,26 @@ click() {
   sleep 0.1
   if [ -n "${2:-}" ]; then xdotool keydown "$2" click 1 keyup "$2"; else xdotool click 1; fi
 }
+# dialog_path PATH: replaces the open file dialog's path with PATH (checked through the probe,
+# and tried again if a key went astray).
+dialog_path() {
+  # Never type with no dialog open: the keys would reach the 3D view as commands.
+  if ! grep -q '^state dialog file' "$probe"; then
+    echo "no file dialog is open to type '$1' into"
+    return 1
+  fi
+  for _ in 1 2 3; do
+    settle
+    press ctrl+a BackSpace
+    xdotool type --delay 10 "$1"
+    for _ in $(seq 1 30); do
+      grep -qxF "state dialog-path $1" "$probe" && return 0
+      sleep 0.1
+    done
+  done
+  echo "could not type '$1' into the dialog; it holds '$(state dialog-path)'"
+  return 1
+}
 # shot NAME: the screen, once two screenshots in a row agree (the viewer has finished drawing)
 shot() {
   import -window root "$tmp/a.png"
@@ -119,9 +143,7 @@ drag() {
 # state once a frame, so a press and release within one frame would pass it by)
 press() {
   for k in "$@"; do
-    xdotool keydown "$k"
-    sleep 0.12
-    xdotool keyup "$k"
+    xdotool keydown "$k" sleep 0.12 keyup "$k"  # one xdotool: no process start between down and up
   done
 }
 expect_changed() {  # NAME A B REGION MIN
@@ -136,8 +158,11 @@ expect_same() {  # NAME A B REGION
 }
 alive() { [ -n "$pid" ] && kill -0 "$pid" 2>/dev/null; }
 # quit_viewer: q, answering "Quit without saving" if asked; checks that it exits with 0.
+# (Esc first: it leaves a text field that has the keyboard, which would take the q.)
 quit_viewer() {
   xdotool mousemove 700 400
+  press Escape
+  sleep 0.3
   press q
   for _ in $(seq 1 50); do
     alive || break
@@ -149,7 +174,7 @@ quit_viewer() {
     sleep 0.1
   done
   for _ in $(seq 1 100); do alive || break; sleep 0.1; done
-  if alive; then bad "the viewer did not quit"; kill "$pid"; else
+  if alive; then bad "the viewer did not quit"; kill "$pid"; wait "$pid" 2>/dev/null; else
     wait "$pid"
     local rc=$?
     [ $rc -eq 0 ] && ok || bad "the viewer exited with $rc"

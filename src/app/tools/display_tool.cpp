@@ -44,7 +44,8 @@ public:
     void onKey(ToolContext& ctx, int action) override {
         render::ViewOptions& v = ctx.view;
         switch (action) {
-            case ToggleSkeleton: show(v, shown(v) == Shown::Mesh ? Shown::Skeleton : Shown::Mesh); break;
+            // The assignment's s: skeleton <-> mesh; from the x-ray view, the skeleton alone.
+            case ToggleSkeleton: show(v, shown(v) == Shown::Skeleton ? Shown::Mesh : Shown::Skeleton); break;
             case ToggleXray: show(v, shown(v) == Shown::Both ? Shown::Mesh : Shown::Both); break;
             case ToggleAxes: v.showAxes = !v.showAxes; break;
             case ToggleFloor: v.showFloor = !v.showFloor; break;

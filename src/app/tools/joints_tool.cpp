@@ -23,6 +23,7 @@ namespace marionette::app {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
+constexpr float kIndent = 12.0f;  // per level of the tree
 
 enum Action { ResetPose, FindJoint };
 
@@ -75,7 +76,10 @@ public:
         }
         // The selection as the probe reports it (names, list order).
         std::string selected;
-        for (int j : selectedJoints(ctx)) selected += (selected.empty() ? "" : ",") + c->skeleton.joint(j).name;
+        for (int j : selectedJoints(ctx)) {
+            if (!selected.empty()) selected += ',';
+            selected += c->skeleton.joint(j).name;
+        }
         ctx.probe.state("selected", selected.empty() ? "-" : selected);
         ctx.probe.state("filter", filter_.empty() ? "-" : filter_);
         for (int j : selectedJoints(ctx)) {
@@ -116,12 +120,14 @@ private:
                 if (s.joint(j).parent >= 0) depth_[j] = depth_[s.joint(j).parent] + 1;
             for (int j = 0; j < s.size(); ++j) lowerNames_.push_back(lowerCase(s.joint(j).name));
         }
-        filteredFor_ = "\x01";  // refilter
+        listChanged_ = true;
     }
 
     void refilter() {
-        if (filteredFor_ == filter_) return;
+        if (!listChanged_ && filteredFor_ == filter_) return;
+        listChanged_ = false;
         filteredFor_ = filter_;
+        keepSelectionInView_ = true;  // the rows moved: bring the selection back into view
         rows_.clear();
         const std::string part = lowerCase(filter_);
         for (int j : order_)
@@ -142,18 +148,32 @@ private:
     void drawList(ToolContext& ctx, int active) {
         Document& doc = ctx.document;
         const Skeleton& s = character_->skeleton;
+        const ImGuiStyle& style = ImGui::GetStyle();
         const float rowHeight = ImGui::GetTextLineHeightWithSpacing();
-        const float listHeight = std::min(float(std::max<std::size_t>(rows_.size(), 1)) * rowHeight + 8.0f, 12.0f * rowHeight);
 
-        // A selection made elsewhere scrolls into view; a click in the list does not scroll it.
+        // As tall as the space left once the sliders below (up to three joints' worth; more
+        // scroll the panel) and the sections after this one have theirs; never taller than
+        // the rows, never shorter than six of them.
+        const std::size_t selectedCount = selectedJoints(ctx).size();
+        const float sliders = selectedCount == 0
+                                  ? 2 * ImGui::GetTextLineHeightWithSpacing()
+                                  : float(std::min<std::size_t>(selectedCount, 3)) * 4 * ImGui::GetFrameHeightWithSpacing();
+        const float chrome = 2 * style.WindowPadding.y + style.ItemSpacing.y;
+        const float rowsHeight = float(std::max<std::size_t>(rows_.size(), 1)) * rowHeight + chrome;
+        const float space = ImGui::GetContentRegionAvail().y - ctx.spaceBelow - sliders - style.ItemSpacing.y;
+        const float listHeight = std::clamp(space, std::min(rowsHeight, 6 * rowHeight + chrome), rowsHeight);
+
+        // A selection made elsewhere scrolls into view, and so does the selection when the
+        // filter changes the rows; a click in the list does not scroll it.
         const std::vector<JointRef>& selection = doc.selection().joints();
         int scrollTo = -1;
-        if (selection != seenSelection_) {
-            if (!clickedInList_ && !selection.empty() && selection.back().instance == active) {
+        if (selection != seenSelection_ || keepSelectionInView_) {
+            if ((!clickedInList_ || keepSelectionInView_) && !selection.empty() && selection.back().instance == active) {
                 const auto it = std::find(rows_.begin(), rows_.end(), selection.back().joint);
                 if (it != rows_.end()) scrollTo = int(it - rows_.begin());
             }
             seenSelection_ = selection;
+            keepSelectionInView_ = false;
         }
         clickedInList_ = false;
 
@@ -163,6 +183,8 @@ private:
             if (y < top || y + rowHeight > top + height - 8.0f) ImGui::SetScrollY(std::max(0.0f, y - 0.5f * (height - rowHeight)));
         }
         const float x0 = ImGui::GetCursorPosX();
+        // Deep chains indent no further than half the list's width: past that a step tells nothing.
+        const int deepest = std::max(1, int(0.5f * ImGui::GetContentRegionAvail().x / kIndent));
         ImGuiListClipper clipper;
         clipper.Begin(int(rows_.size()), rowHeight);
         if (scrollTo >= 0) clipper.ForceDisplayRangeByIndices(scrollTo, scrollTo + 1);
@@ -170,7 +192,7 @@ private:
             for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
                 const int j = rows_[r];
                 const std::string& name = s.joint(j).name;
-                ImGui::SetCursorPosX(x0 + 12.0f * float(std::min(depth_[j], 40)));
+                ImGui::SetCursorPosX(x0 + kIndent * float(std::min(depth_[j], deepest)));
                 ImGui::PushID(j);
                 if (ImGui::Selectable(name.c_str(), doc.selection().contains({active, j}))) {
                     const ClickModifiers mods{(ctx.pressMods & GLFW_MOD_SHIFT) != 0, (ctx.pressMods & GLFW_MOD_CONTROL) != 0};
@@ -182,6 +204,8 @@ private:
             }
         }
         ImGui::EndChild();
+        ctx.probe.item("joint-list");
+        ctx.probe.state("joint-rows", std::to_string(rows_.size()));
         if (rows_.empty()) ImGui::TextDisabled("no joint matches '%s'", filter_.c_str());
     }
 
@@ -199,7 +223,9 @@ private:
             ImGui::TextUnformatted(s.joint(j).name.c_str());
             ImGui::SameLine(ImGui::GetContentRegionAvail().x - 30);
             Vec3 e = angles(ctx, ref);
-            if (ImGui::SmallButton("0")) {
+            const bool zero = ImGui::SmallButton("0");
+            ctx.probe.item("button:zero:" + s.joint(j).name);
+            if (zero) {
                 doc.sealHistory();
                 setAngles(ctx, ref, Vec3::Zero(), "Zero " + s.joint(j).name, 0);
                 e = Vec3::Zero();
@@ -255,11 +281,13 @@ private:
     std::vector<int> order_;  // the active instance's joints, depth first
     std::vector<int> depth_;
     std::vector<std::string> lowerNames_;
-    std::string filter_, filteredFor_ = "\x01";
+    std::string filter_, filteredFor_;
+    bool listChanged_ = true;  // the rows must be filtered again
     std::vector<int> rows_;  // order_ narrowed by the filter
     bool focusFilter_ = false;
     std::vector<JointRef> seenSelection_;
     bool clickedInList_ = false;
+    bool keepSelectionInView_ = false;
     std::uint64_t gesture_ = 0;
     std::map<std::pair<int, int>, Vec3> hints_;  // (instance, joint) -> the angles last set
 };

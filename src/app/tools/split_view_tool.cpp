@@ -71,12 +71,18 @@ public:
 private:
     std::string joinedIds() const {
         std::string s;
-        for (const SkinningMethod* m : methods_) s += (s.empty() ? "" : ",") + std::string(m->id);
+        for (const SkinningMethod* m : methods_) {
+            if (!s.empty()) s += ',';
+            s += m->id;
+        }
         return s;
     }
     std::string joinedLabels() const {
         std::string s;
-        for (const SkinningMethod* m : methods_) s += (s.empty() ? "" : " | ") + std::string(m->shortLabel);
+        for (const SkinningMethod* m : methods_) {
+            if (!s.empty()) s += " | ";
+            s += m->shortLabel;
+        }
         return s;
     }
 

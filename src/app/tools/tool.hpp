@@ -45,6 +45,9 @@ struct ToolContext {
     // The GLFW_MOD_* held at the last mouse press. A click's modifiers, as ImGui reports the
     // click a frame later, when a quick ctrl-click may have let go of ctrl already.
     int pressMods = 0;
+    // In a side-panel section's drawPanel: the height the sections after it took last frame
+    // (headers, and contents where open), so a tool can size a list to the space left.
+    float spaceBelow = 0;
 
     // The pane under a window point, or nullptr.
     const PaneView* paneAt(double x, double y) const;

@@ -113,6 +113,7 @@ public:
         ImGui::TextDisabled("w: the next one");
         ImGui::Separator();
         if (ImGui::MenuItem("Compute automatic weights (bone heat)", nullptr, false, !job_.running())) start(ctx);
+        ctx.probe.item("menu:auto-weights");
         ImGui::MenuItem("Compare: file | automatic", nullptr, &compare_, available(ctx));
     }
 
@@ -135,8 +136,9 @@ public:
         ImGui::Separator();
         if (job_.running()) {
             ImGui::ProgressBar(job_.progress(), ImVec2(-1, 0), "computing bone heat weights");
-        } else if (ImGui::Button("Compute automatic weights")) {
-            start(ctx);
+        } else {
+            if (ImGui::Button("Compute automatic weights")) start(ctx);
+            ctx.probe.item("button:auto-weights");
         }
         if (available(ctx)) {
             int source = useAutomatic_ ? 1 : 0;
