@@ -46,20 +46,36 @@ press Escape
 wait_for '^state help closed' && ok || bad "Esc did not close the Help window"
 
 # ---- menus are opaque: what is under a menu does not show through it ----
+# Under the Skinning menu lies the panel's first line, which gains "(pose not saved)" when
+# the pose changes: white text that a see-through menu (the dark theme's 94%) lets show.
 click menu:Skinning
 wait_for '^item method:' || true
 settle
 region=$(menu_region method:)
 shot menu_a
 press Escape
-click joint:spine  # its row, under the menu, turns highlighted
-wait_for '^state selected spine$' || true
+wait_for '^state popup none' || true
+settle
+shot plain_a
+click joint:l_elbow
+wait_for '^item slider:l_elbow:Z ' || true
+drag 1 "$(center X slider:l_elbow:Z)" "$(center Y slider:l_elbow:Z)" 40 0
+wait_for '^state modified yes' || true
+xdotool mousemove 700 400
+settle
+shot plain_b
+expect_changed "the panel under the menu's place changes with the pose" plain_a plain_b "$region" 40
 click menu:Skinning
+wait_for '^state popup open' || true
 settle
 shot menu_b
 expect_same "the menu over a changed panel looks the same (opaque)" menu_a menu_b "$region"
 press Escape
 wait_for '^state popup none' || true
+xdotool mousemove 700 400
+settle
+press r
+wait_for '^state modified no' || true
 
 # ---- the method in the 3D view's corner ----
 xdotool mousemove 700 400
