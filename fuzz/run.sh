@@ -19,7 +19,7 @@ build=${1:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 seconds=${2:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 shift 2
 readers=("$@")
-[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose character)
+[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose character limits)
 course=${MARIONETTE_COURSE_DATA:-$root/../shared/data/course}
 max_len=${FUZZ_MAX_LEN:-8192}
 

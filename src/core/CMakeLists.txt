@@ -7,7 +7,7 @@ add_library(marionette_core STATIC
   math.cpp
   matrix_stack.cpp
 )
-foreach(folder rig pose skinning scene io builtin weights)
+foreach(folder rig pose skinning scene io builtin weights ik)
   include(${folder}/sources.cmake)
 endforeach()
 target_include_directories(marionette_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

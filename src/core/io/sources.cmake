@@ -14,4 +14,5 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_reader.cpp
   io/obj/obj_writer.cpp
   io/obj/obj_format.cpp
+  io/limits/limits_file.cpp
 )

@@ -1,0 +1,78 @@
+#include "core/ik/chain_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+namespace marionette::ik {
+
+namespace {
+constexpr int kRounds = 16;  // passes over the goals when there are several
+}
+
+const IkReport& ChainSolver::solve(const Skeleton& skeleton, const IkProblem& problem, Pose& pose, AffineList& world) {
+    const IkSettings& s = problem.settings;
+    const std::size_t goals = problem.goals.size();
+    if (!ranges_.isFor(skeleton)) ranges_ = SkeletonRanges(skeleton);
+    pinned_.assign(skeleton.size(), 0);
+    for (int p : problem.pins) pinned_[p] = 1;
+    if (chains_.size() < goals) chains_.resize(goals);
+    const int length = chainLimit_ > 0 && (s.chainLength <= 0 || s.chainLength > chainLimit_) ? chainLimit_ : s.chainLength;
+    std::size_t longest = 0;
+    for (std::size_t g = 0; g < goals; ++g) {
+        findChain(skeleton, ranges_, problem.goals[g].effector, length, problem.pins, pinned_, true, chains_[g]);
+        longest = std::max(longest, chains_[g].size());
+    }
+    if (corrections_.size() < longest) corrections_.resize(longest);
+    report_.goals.assign(goals, IkGoalReport{});
+    report_.iterations = 0;
+
+    ChainGoal goal;
+    goal.tolerance = s.tolerance;
+    goal.iterations = s.iterations > 0 ? s.iterations : defaultIterations_;
+    goal.softness = s.softness;
+    goal.limits = problem.limits;
+    const int rounds = goals > 1 ? kRounds : 1;
+    double lastTotal = 1e300;
+    for (int round = 0; round < rounds; ++round) {
+        for (std::size_t g = 0; g < goals; ++g) {
+            const IkGoal& in = problem.goals[g];
+            const std::vector<int>& chain = chains_[g];
+            goal.target = toDouble(in.target);
+            goal.pole.reset();
+            if (in.pole) goal.pole = toDouble(*in.pole);
+            const auto start = std::chrono::steady_clock::now();
+            chain_.load(skeleton, pose, world, chain, in.effector);
+            const ChainResult r = solveChain(chain_, goal);
+            report_.goals[g].iterations += r.iterations;
+            if (chain.empty()) continue;
+            chain_.corrections(corrections_);
+            for (std::size_t k = 0; k < chain.size(); ++k) {
+                Quat& q = pose[chain[k]].rotation;
+                q = (q * corrections_[k]).normalized();
+            }
+            ranges_.updateWorld(skeleton, pose, world, chain.front());
+            report_.goals[g].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        ++report_.iterations;
+        bool all = true;
+        double total = 0;
+        for (std::size_t g = 0; g < goals; ++g) {
+            const IkGoal& in = problem.goals[g];
+            IkGoalReport& r = report_.goals[g];
+            r.distance = (world[in.effector].translation() - in.target).norm();
+            r.reached = r.distance <= s.tolerance;
+            all = all && r.reached;
+            total += r.distance;
+        }
+        // Done when every goal is reached, or when a round no longer brings them closer
+        // (chains that fight over a joint, or targets out of reach).
+        if (all || total >= 0.999 * lastTotal) break;
+        lastTotal = total;
+    }
+    if (goals == 1) report_.iterations = report_.goals[0].iterations;
+    report_.seconds = 0;
+    for (const IkGoalReport& r : report_.goals) report_.seconds += r.seconds;
+    return report_;
+}
+
+}  // namespace marionette::ik

@@ -1,0 +1,79 @@
+// FABRIK (Aristidou and Lasenby, 2011): forward and backward reaching on the joints'
+// positions, the bones' lengths kept, then each joint, from the top down, turned so that its
+// bone points where the positions say, through its limits. Turning rather than placing the
+// joints keeps the result a pose (rotations only) and lets the limits act every iteration.
+// It stops within the tolerance, or when an iteration no longer brings the effector closer.
+// Like CCD it converges slowly near full extension, hence the default of iterations.
+#include <cmath>
+#include <vector>
+
+#include "core/ik/chain_solver.hpp"
+#include "core/ik/joint_limits.hpp"
+
+namespace marionette::ik {
+
+namespace {
+
+// The point `length` from `from` towards `to` (`from` itself when they coincide).
+Vec3d towards(const Vec3d& from, const Vec3d& to, double length) {
+    const Vec3d d = to - from;
+    const double n = d.norm();
+    return n > 0 ? Vec3d(from + (length / n) * d) : from;
+}
+
+class FabrikSolver final : public ChainSolver {
+public:
+    FabrikSolver() : ChainSolver(findIkSolver("fabrik")->defaultIterations, 0) {}
+
+protected:
+    ChainResult solveChain(ChainPose& chain, const ChainGoal& goal) override {
+        const int n = chain.size();
+        if (n == 0) return {(chain.effector() - goal.target).norm(), 0};
+        length_.resize(n);
+        points_.resize(n + 1);
+        double reach = 0;
+        for (int k = 0; k < n; ++k) reach += length_[k] = chain.boneLength(k);
+        const Vec3d base = chain.position(0);
+        double distance = (chain.effector() - goal.target).norm();
+        const double stall = 1e-12 * reach;
+        int iterations = 0;
+        while (distance > goal.tolerance && iterations < goal.iterations) {
+            ++iterations;
+            if ((goal.target - base).norm() >= reach) {
+                // Out of reach: the chain straight towards the target.
+                points_[0] = base;
+                for (int k = 0; k < n; ++k) points_[k + 1] = towards(points_[k], goal.target, length_[k]);
+            } else {
+                for (int k = 0; k <= n; ++k) points_[k] = chain.position(k);
+                points_[n] = goal.target;
+                for (int k = n - 1; k >= 0; --k) points_[k] = towards(points_[k + 1], points_[k], length_[k]);
+                points_[0] = base;
+                for (int k = 0; k < n; ++k) points_[k + 1] = towards(points_[k], points_[k + 1], length_[k]);
+            }
+            // Turn each joint so its bone follows, top down.
+            for (int k = 0; k < n; ++k) {
+                if (length_[k] <= 0) continue;
+                const Vec3d& p = chain.position(k);
+                chain.turn(k, shortestArc(chain.position(k + 1) - p, points_[k + 1] - p), goal.limits);
+                chain.forward(k);
+            }
+            const double before = distance;
+            distance = (chain.effector() - goal.target).norm();
+            // No closer: out of reach (now straight), or held by the limits.
+            if (std::abs(before - distance) <= stall) break;
+        }
+        return {distance, iterations};
+    }
+
+private:
+    std::vector<double> length_;
+    std::vector<Vec3d> points_;
+};
+
+}  // namespace
+
+}  // namespace marionette::ik
+
+namespace marionette {
+std::unique_ptr<IkSolver> makeFabrikSolver() { return std::make_unique<ik::FabrikSolver>(); }
+}  // namespace marionette
