@@ -19,5 +19,6 @@ add_library(marionette_render STATIC
   gpu_skinning.cpp
   character_buffers.cpp
   renderer.cpp
+  pick_ray.cpp
 )
 target_link_libraries(marionette_render PUBLIC marionette_core PRIVATE PkgConfig::EPOXY PkgConfig::STB)

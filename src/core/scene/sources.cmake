@@ -4,4 +4,6 @@ target_sources(marionette_core PRIVATE
   scene/placement.cpp
   scene/instance.cpp
   scene/scene_bounds.cpp
+  scene/triangle_bvh.cpp
+  scene/picking.cpp
 )
