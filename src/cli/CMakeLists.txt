@@ -5,6 +5,7 @@ add_library(marionette_cli_commands STATIC
   info_command.cpp
   pose_command.cpp
   joints_command.cpp
+  ik_command.cpp
   bench_command.cpp
   weights_command.cpp
   check_command.cpp

@@ -8,6 +8,7 @@ const Subcommand kSubcommands[] = {
     {"info", addInfoCommand},
     {"pose", addPoseCommand},
     {"joints", addJointsCommand},
+    {"ik", addIkCommand},
 #ifdef MARIONETTE_HAVE_RENDER
     {"render", addRenderCommand},
 #endif

@@ -19,6 +19,7 @@ std::span<const Subcommand> subcommands();
 void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
 void addJointsCommand(CLI::App& app);
+void addIkCommand(CLI::App& app);     // inverse kinematics to a pose file (ik_command.cpp)
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);

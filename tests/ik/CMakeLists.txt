@@ -19,3 +19,6 @@ endif()
 if(NOT MARIONETTE_SANITIZE)
   marionette_add_gtest(ik_allocation_tests SOURCES no_allocation_test.cpp LIBS marionette_core)
 endif()
+
+# `marionette ik` end to end: runs the real binary.
+marionette_add_shell_test(ik_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/ik_cli_test.sh)

@@ -226,6 +226,30 @@ TEST(IkSolvers, DampedLeastSquaresHoldsPinnedFeetWithTheLegs) {
     EXPECT_GT(pose[s.root()].rotation.angularDistance(start[s.root()].rotation), 0.01f);
 }
 
+TEST(IkSolvers, PinsHoldWithinTheLimitsToo) {
+    // The built-in human's knees rest straight, at the end of their range: the legs hold the
+    // feet by the hips alone then, and the hand still gets there.
+    const CharacterPtr c = makeBuiltinCharacter("humanoid");
+    const Skeleton& s = c->skeleton;
+    const JointLimits limits = *builtinLimits(*c);
+    const Pose start = Pose::rest(s);
+    for (const Vec3& target : {Vec3(0.4f, 1.0f, 0.4f), Vec3(-0.55f, 0.9f, 0.35f), Vec3(0.1f, 1.1f, 0.5f)}) {
+        IkProblem problem;
+        problem.limits = &limits;
+        problem.pins = {s.find("l_ankle"), s.find("r_ankle")};
+        problem.settings.tolerance = 1e-4f * skeletonSize(s);
+        IkGoal g;
+        g.effector = target.x() > 0 ? s.find("l_hand_end") : s.find("r_hand_end");
+        g.target = target;
+        problem.goals.push_back(g);
+        Pose pose = start;
+        const IkReport r = solveWith(*findIkSolver("dls"), s, problem, pose);
+        EXPECT_TRUE(r.reached()) << target.transpose() << ": " << r.goals[0].distance;
+        for (int p : problem.pins) EXPECT_LT((positionOf(s, pose, p) - positionOf(s, start, p)).norm(), 1e-5f);
+        for (int j = 0; j < s.size(); ++j) EXPECT_LT(limits.excessDegrees(j, pose[j].rotation), 1e-2) << s.joint(j).name;
+    }
+}
+
 TEST(IkSolvers, TheHipsDropWithTheFeetPinned) {
     const Skeleton s = makeBuiltinCharacter("humanoid")->skeleton;
     const int pelvis = s.find("pelvis");

@@ -10,9 +10,13 @@
 // leaves the pins still (the pins' null space). A held pin that does not turn for a goal
 // also keeps its world rotation, so a pinned foot stays flat on the floor.
 //
-// The damping adapts: a step that brings the goals closer without moving the pins is kept
-// and the damping eased; one that does not is undone and the damping raised. Last, a few
-// steps of the pins' task alone bring them back to within 1e-7 of the skeleton's size.
+// After each step a few steps of the pins' task alone bring them back to within 1e-7 of
+// the skeleton's size (what the linear step leaves is of second order). The damping adapts:
+// a step that brings the goals closer with the pins back in place is kept and the damping
+// eased; one that does not is undone and the damping raised, unless the pins could not be
+// put back because a joint ran into its limit: that joint then leaves the system (its
+// columns zero; a knee held straight cannot help to hold a foot). Every turn goes through
+// the joint limits.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,7 +42,7 @@ constexpr double kMaxTurn = 0.35;       // radians a joint may turn in one step
 constexpr double kMaxShift = 0.1;       // how far the root may move in one step
 constexpr double kPinWeight = 30.0;     // a pin's distance counts this many times a goal's in judging a step
 constexpr double kPinTolerance = 1e-7;  // where the pins end
-constexpr int kPinSteps = 10;
+constexpr int kPinSteps = 6;
 constexpr double kPinDamping = 1e-4;
 constexpr double kStartDamping = 0.05, kLeastDamping = 1e-6, kMostDamping = 1e3;
 
@@ -54,6 +58,9 @@ struct Node {
     int parent = -1;          // index into the nodes; -1: its parent's world transform is fixed
     int column = -1;          // its first unknown; -1: it does not turn
     bool holdsFrame = false;  // a held pin that does not turn: keeps its world rotation
+    bool frozen = false;      // held at a limit: its unknowns are out of the system for now
+    bool clamped = false;     // the last step ran it into a limit
+    bool movesPins = false;   // it lies on a held pin's way up
     Vec3d translation, scale;
     Quatd rotation, saved, loaded;
     Quatd heldFrame;
@@ -91,6 +98,8 @@ private:
     void jacobian(const std::vector<Constraint>& constraints, int first, double weightScale, MatrixX& j) const;
     void goalStep(double damping);
     void pinStep();
+    // A few steps of the pins' task alone, until they are back within the tolerance.
+    double restorePins(double tolerance, int steps);
     // Turns the joints by step_ (scaled down to the largest allowed turn) through the limits.
     void apply();
     void save();
@@ -243,6 +252,7 @@ void DlsSolver::setUp(const Skeleton& skeleton, const IkProblem& problem, const 
         for (int i = k.node; i >= 0; i = nodes_[i].parent) {
             if (i != k.node && nodes_[i].holdsFrame && c < goalCount) break;
             affects_[static_cast<std::size_t>(c) * count + i] = 1;
+            if (c >= goalCount) nodes_[i].movesPins = true;
         }
     }
 
@@ -268,7 +278,10 @@ void DlsSolver::forward() {
         const Mat3d& parentLinear = fixed ? node.fixedLinear : p->linear;
         const Vec3d& parentPosition = fixed ? node.fixedPosition : p->position;
         const Quatd& parentFrame = fixed ? node.fixedFrame : p->frame;
-        if (node.holdsFrame) node.rotation = (parentFrame.conjugate() * node.heldFrame).normalized();
+        if (node.holdsFrame) {
+            node.rotation = (parentFrame.conjugate() * node.heldFrame).normalized();
+            if (limits_) node.rotation = limits_->clamp(node.joint, node.rotation);  // as near as its range allows
+        }
         node.position = parentPosition + parentLinear * node.translation;
         node.frame = (parentFrame * node.rotation).normalized();
         node.linear = parentLinear * node.rotation.toRotationMatrix() * node.scale.asDiagonal();
@@ -317,7 +330,7 @@ void DlsSolver::jacobian(const std::vector<Constraint>& constraints, int first, 
         for (int i = k.node; i >= 0; i = nodes_[i].parent) {
             if (!affects[i]) break;
             const Node& node = nodes_[i];
-            if (node.column >= 0) {
+            if (node.column >= 0 && !node.frozen) {
                 // A turn w about the node moves the constraint by w x (at - node).
                 j.block<3, 3>(k.row, node.column) = -w * crossMatrix(at - node.position);
                 if (k.orientation) j.block<3, 3>(k.row + 3, node.column) = (w * k.orientationWeight * size_) * Mat3d::Identity();
@@ -335,6 +348,19 @@ void DlsSolver::pinStep() {
     pinsSolved_ = jPins_;
     pinsFactor_.solveInPlace(pinsSolved_);
     pinStep_.noalias() = pinsSolved_.transpose() * pinError_;
+}
+
+double DlsSolver::restorePins(double tolerance, int steps) {
+    double farthest = pinError();
+    for (int k = 0; k < steps && pinRows_ > 0 && farthest > tolerance; ++k) {
+        jacobian(pins_, static_cast<int>(goals_.size()), 1.0, jPins_);
+        pinStep();
+        step_ = pinStep_;
+        apply();
+        forward();
+        farthest = pinError();
+    }
+    return farthest;
 }
 
 void DlsSolver::goalStep(double damping) {
@@ -372,8 +398,9 @@ void DlsSolver::apply() {
     for (Node& node : nodes_) {
         if (node.column < 0) continue;
         const Quatd delta = rotationFromVector(scale * step_.segment<3>(node.column));
-        const Quatd turned = node.rotation * (node.frame.conjugate() * delta * node.frame);
-        node.rotation = limits_ ? limits_->clamp(node.joint, turned.normalized()) : turned.normalized();
+        const Quatd turned = (node.rotation * (node.frame.conjugate() * delta * node.frame)).normalized();
+        node.rotation = limits_ ? limits_->clamp(node.joint, turned) : turned;
+        node.clamped = node.clamped || std::abs(node.rotation.dot(turned)) < 1.0 - 1e-15;
     }
     if (rootColumn_ >= 0) nodes_[rootNode_].translation += scale * step_.segment<3>(rootColumn_);
 }
@@ -400,43 +427,43 @@ const IkReport& DlsSolver::solve(const Skeleton& skeleton, const IkProblem& prob
     double damping = kStartDamping * size_;
     const double pinTolerance = kPinTolerance * size_;
     int iterations = 0;
+    for (Node& node : nodes_) node.frozen = false;
     while (iterations < most && unknowns_ > 0 && !(goalsReached(tolerance) && pins <= pinTolerance)) {
         ++iterations;
         jacobian(goals_, 0, 1.0, jGoals_);
         jacobian(pins_, static_cast<int>(goals_.size()), 1.0, jPins_);
         goalStep(damping);
         save();
+        for (Node& node : nodes_) node.clamped = false;
         apply();
         forward();
+        const double triedPins = restorePins(pinTolerance, kPinSteps);
         goalError();
-        const double triedPins = pinError();
         const double tried = merit();
-        if (tried < error) {
+        if (tried < error && triedPins <= std::max(pins, pinTolerance)) {
             // Stalled: out of reach, or against the limits, with nothing left to gain.
             const bool stalled = error - tried <= 1e-14 * error;
             error = tried;
             pins = triedPins;
             damping = std::max(damping * 0.3, kLeastDamping * size_);
             if (stalled) break;
-        } else {
-            restore();
-            forward();
-            goalError();
-            pinError();
-            damping *= 4.0;
-            if (damping > kMostDamping * size_) break;
+            continue;
         }
-    }
-    // The pins, back to where they were.
-    for (int k = 0; k < kPinSteps && pinRows_ > 0 && pins > pinTolerance; ++k) {
-        jacobian(pins_, static_cast<int>(goals_.size()), 1.0, jPins_);
-        pinStep();
-        step_ = pinStep_;
-        apply();
+        restore();
         forward();
-        pins = pinError();
+        goalError();
+        pinError();
+        // The pins could not be put back because a joint ran into its limit (a knee held
+        // straight cannot help to hold a foot): it takes no further part. Else the step was
+        // too bold: more damping.
+        bool froze = false;
+        if (triedPins > std::max(pins, pinTolerance))
+            for (Node& node : nodes_)
+                if (node.clamped && node.movesPins && !node.frozen) node.frozen = froze = true;
+        if (froze) continue;
+        damping *= 4.0;
+        if (damping > kMostDamping * size_) break;
     }
-
     // The corrections, into the pose: rotation' = rotation * (loaded^-1 * solved).
     for (const Node& node : nodes_) {
         if (node.column < 0 && !node.holdsFrame) continue;

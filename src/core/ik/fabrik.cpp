@@ -50,12 +50,19 @@ protected:
                 points_[0] = base;
                 for (int k = 0; k < n; ++k) points_[k + 1] = towards(points_[k], points_[k + 1], length_[k]);
             }
-            // Turn each joint so its bone follows, top down.
+            // Turn each joint so its bone follows, top down. A turn its limits cut short is
+            // tried again from where it stopped: each try gains what the range still allows
+            // (a hinge creeps round its axis towards the bone's new direction).
+            const int tries = goal.limits ? 4 : 1;
             for (int k = 0; k < n; ++k) {
                 if (length_[k] <= 0) continue;
                 const Vec3d& p = chain.position(k);
-                chain.turn(k, shortestArc(chain.position(k + 1) - p, points_[k + 1] - p), goal.limits);
-                chain.forward(k);
+                for (int t = 0; t < tries; ++t) {
+                    const Quatd wanted = shortestArc(chain.position(k + 1) - p, points_[k + 1] - p);
+                    const Quatd turned = chain.turn(k, wanted, goal.limits);
+                    chain.forward(k);
+                    if (std::abs(turned.dot(wanted)) > 1.0 - 1e-12) break;  // not cut short
+                }
             }
             const double before = distance;
             distance = (chain.effector() - goal.target).norm();

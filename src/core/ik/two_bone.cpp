@@ -76,8 +76,8 @@ double solveTwoBone(ChainPose& chain, const Vec3d& target, const TwoBoneOptions&
     const double d = std::max(std::clamp(softened(distance, reach, options.softness), std::abs(upper - lower), reach),
                               1e-9 * reach);
 
-    // The bend: towards the pole; else the plane the chain bends in now. A straight chain
-    // with neither bends whichever way its limits allow best (any way, without limits).
+    // The bend: towards the pole; else the plane the chain bends in now; a straight chain
+    // with neither, some perpendicular of the target's direction.
     bool ok = false;
     Vec3d bend = Vec3d::Zero();
     if (options.pole) bend = bendDirection(*options.pole - a, along, ok);
@@ -85,25 +85,51 @@ double solveTwoBone(ChainPose& chain, const Vec3d& target, const TwoBoneOptions&
         const Vec3d current = (c - a).normalized();
         bend = bendDirection((b - a) - (b - a).dot(current) * current, along, ok);
     }
-    if (!ok) {
-        const Vec3d p = anyPerpendicular(along), q = along.cross(p);
-        bend = p;
-        if (options.limits) {
-            const Quatd top = chain.localRotation(0), middle = chain.localRotation(1);
-            double best = 1e300;
-            for (const Vec3d& candidate : {p, Vec3d(-p), q, Vec3d(-q)}) {
-                const double left = bendTowards(chain, target, candidate, along, d, options.limits);
-                if (left < best - 1e-12 * scale) {
-                    best = left;
-                    bend = candidate;
-                }
-                chain.setLocalRotation(0, top, nullptr);
-                chain.setLocalRotation(1, middle, nullptr);
-                chain.forward(0);
-            }
+    if (!ok) bend = anyPerpendicular(along);
+    const Quatd top = chain.localRotation(0), middle = chain.localRotation(1);
+    const double left = bendTowards(chain, target, bend, along, d, options.limits);
+    const double enough = 1e-9 * reach + (distance - d);
+    if (!options.limits || left <= enough) return left;
+
+    // The limits held the chain back: typically a hinged elbow whose axis the plain turn of
+    // the shoulder left astray. Search the top's twist about its bone, and then the bend
+    // plane's swivel about the target's direction, nearest the preferred plane first.
+    const Vec3d end = a + d * along;
+    auto tryAt = [&](double swivel, double twist) {
+        chain.setLocalRotation(0, top, nullptr);
+        chain.setLocalRotation(1, middle, nullptr);
+        chain.forward(0);
+        bendTowards(chain, target, Eigen::AngleAxisd(swivel, along) * bend, along, d, options.limits);
+        if (twist != 0) {
+            const Vec3d bone = chain.position(1) - chain.position(0);
+            chain.turn(0, Quatd(Eigen::AngleAxisd(twist, bone.normalized())), options.limits);
+            chain.forward(0);
+            chain.turn(1, shortestArc(chain.effector() - chain.position(1), end - chain.position(1)), options.limits);
+            chain.forward(1);
+        }
+        return (chain.effector() - target).norm();
+    };
+    constexpr int kSteps = 12;
+    constexpr double kStep = 2.0 * 3.14159265358979323846 / kSteps;
+    double best = left, bestSwivel = 0, bestTwist = 0;
+    for (int s = 0; s < kSteps && best > enough; ++s) {
+        const double swivel = ((s + 1) / 2) * (s % 2 ? kStep : -kStep);  // 0, +1, -1, +2, ... steps
+        for (int t = 0; t < kSteps; ++t) {
+            const double twist = t * kStep - (t > kSteps / 2 ? 2.0 * 3.14159265358979323846 : 0.0);
+            const double r = tryAt(swivel, twist);
+            if (r < best - 1e-12 * reach) best = r, bestSwivel = swivel, bestTwist = twist;
+        }
+        // Refine the twist about the best one found on this plane (a golden-section search).
+        double lo = bestTwist - kStep, hi = bestTwist + kStep;
+        for (int k = 0; k < 30 && best > enough && bestSwivel == swivel; ++k) {
+            const double m1 = hi - 0.618033988749895 * (hi - lo), m2 = lo + 0.618033988749895 * (hi - lo);
+            const double r1 = tryAt(swivel, m1), r2 = tryAt(swivel, m2);
+            if (r1 < r2) hi = m2; else lo = m1;
+            const double r = std::min(r1, r2);
+            if (r < best) best = r, bestTwist = r1 < r2 ? m1 : m2;
         }
     }
-    return bendTowards(chain, target, bend, along, d, options.limits);
+    return tryAt(bestSwivel, bestTwist);
 }
 
 namespace {
