@@ -39,6 +39,8 @@ void ChainPose::load(const Skeleton& skeleton, const Pose& pose, const AffineLis
         return;
     }
     position_[0] = world[top].translation().cast<double>();
+    frame_[1] = frame_[0] * rotation_[0];
+    linear_[1] = linear_[0] * rotation_[0].toRotationMatrix() * scale_[0].asDiagonal();
     forward(0);
 }
 
@@ -51,7 +53,7 @@ double ChainPose::reach() const {
 Quatd ChainPose::setLocalRotation(int k, const Quatd& rotation, const JointLimits* limits) {
     const Quatd before = frame_[k + 1];
     rotation_[k] = limits ? limits->clamp(joints_[k], rotation.normalized()) : rotation.normalized();
-    frame_[k + 1] = (frame_[k] * rotation_[k]).normalized();
+    frame_[k + 1] = frame_[k] * rotation_[k];
     linear_[k + 1] = linear_[k] * rotation_[k].toRotationMatrix() * scale_[k].asDiagonal();
     return frame_[k + 1] * before.conjugate();
 }
@@ -63,10 +65,12 @@ Quatd ChainPose::turn(int k, const Quatd& delta, const JointLimits* limits) {
 }
 
 void ChainPose::forward(int k) {
+    // Joint k's own frame is current (load, setLocalRotation); everything below it follows.
+    // Products of unit quaternions stay unit to double rounding: no renormalizing here.
     const int n = size();
-    for (int i = k; i < n; ++i) {
-        if (i > 0) position_[i] = position_[i - 1] + linear_[i] * translation_[i];
-        frame_[i + 1] = (frame_[i] * rotation_[i]).normalized();
+    for (int i = k + 1; i < n; ++i) {
+        position_[i] = position_[i - 1] + linear_[i] * translation_[i];
+        frame_[i + 1] = frame_[i] * rotation_[i];
         linear_[i + 1] = linear_[i] * rotation_[i].toRotationMatrix() * scale_[i].asDiagonal();
     }
     if (n > 0) position_[n] = position_[n - 1] + linear_[n] * effectorTranslation_;

@@ -41,12 +41,13 @@ public:
     double boneLength(int k) const { return (position_[k + 1] - position_[k]).norm(); }
     double reach() const;  // the sum of the bone lengths
 
-    // Sets joint k's local rotation (through the limits) and its frame; positions below k
-    // are stale until forward(k). Returns the world rotation the joint actually turned by.
+    // Sets joint k's local rotation (through the limits) and its frame; what lies below k
+    // is stale until forward(k). Returns the world rotation the joint actually turned by.
     Quatd setLocalRotation(int k, const Quatd& rotation, const JointLimits* limits);
     // Turns joint k by the world rotation `delta` about itself (see setLocalRotation).
     Quatd turn(int k, const Quatd& delta, const JointLimits* limits);
-    // Recomputes frames and positions from joint k down, and the effector's.
+    // Recomputes the positions and frames below joint k, and the effector's place, from
+    // joint k's frame (which setLocalRotation keeps current).
     void forward(int k = 0);
 
     // One correction per chain joint: its local rotation now is its rotation at load() times it.
