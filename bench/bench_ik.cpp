@@ -162,6 +162,26 @@ void fiveJointChain(benchmark::State& state, const char* solver) {
     solveAll(state, s, p, *findIkSolver(solver), reachableTargets(s, {0, 1, 2, 3, 4}, {5}, 2));
 }
 
+// The same chain with targets near full extension (97% to 99.5% of its reach, in random
+// directions): where CCD and FABRIK converge slowly.
+void fiveJointChainNearlyStraight(benchmark::State& state, const char* solver) {
+    std::mt19937 rng(9);
+    static const Skeleton s = randomChain(5, rng);
+    float length = 0;
+    for (int j = 1; j <= 5; ++j) length += s.joint(j).rest.translation.norm();
+    std::vector<std::vector<Vec3>> targets;
+    std::mt19937 pick(4);
+    std::uniform_real_distribution<float> fraction(0.97f, 0.995f);
+    for (int k = 0; k < kTargets; ++k)
+        targets.push_back({s.restWorld(0).translation() + fraction(pick) * length * randomTurn(pick, 3.14f).toRotationMatrix().col(0)});
+    IkProblem p;
+    p.settings.chainLength = 5;
+    p.settings.tolerance = 1e-4f * length;
+    p.goals.push_back({});
+    p.goals[0].effector = 5;
+    solveAll(state, s, p, *findIkSolver(solver), targets);
+}
+
 // Four effectors at once on an 18-joint course skeleton: the four deepest leaves (hands and
 // feet), each chain up to the root, to 1e-4 of the skeleton's size.
 void fourEffectors(benchmark::State& state, const char* solver) {
@@ -277,6 +297,9 @@ BENCHMARK(twoBoneSolver)->Name("two_bone/solver");
 BENCHMARK_CAPTURE(fiveJointChain, ccd, "ccd")->Name("chain5/ccd");
 BENCHMARK_CAPTURE(fiveJointChain, fabrik, "fabrik")->Name("chain5/fabrik");
 BENCHMARK_CAPTURE(fiveJointChain, dls, "dls")->Name("chain5/dls");
+BENCHMARK_CAPTURE(fiveJointChainNearlyStraight, ccd, "ccd")->Name("chain5_nearly_straight/ccd");
+BENCHMARK_CAPTURE(fiveJointChainNearlyStraight, fabrik, "fabrik")->Name("chain5_nearly_straight/fabrik");
+BENCHMARK_CAPTURE(fiveJointChainNearlyStraight, dls, "dls")->Name("chain5_nearly_straight/dls");
 BENCHMARK_CAPTURE(fourEffectors, dls, "dls")->Name("four_effectors_18_joints/dls");
 BENCHMARK_CAPTURE(fourEffectors, ccd, "ccd")->Name("four_effectors_18_joints/ccd");
 BENCHMARK_CAPTURE(fourEffectors, fabrik, "fabrik")->Name("four_effectors_18_joints/fabrik");

@@ -50,6 +50,26 @@ TEST(JointLimits, EulerRangesClampEachAngleAndLeaveRotationsInsideAlone) {
     EXPECT_EQ(limits.clamp(0, tooFar).coeffs(), tooFar.coeffs());
 }
 
+TEST(JointLimits, InGimbalLockEveryEulerSplitOfTheRotationCounts) {
+    // At y = 90 degrees only x - z is fixed: (0.4, 90, 100) is (-99.6, 90, 0) is (0, 90, 99.6).
+    // With x limited to [-1e-3, 0.5] and z free, the rotation is inside its range, and a
+    // clamped rotation stays clamped (the fuzzer's first find).
+    const Skeleton s = threeJoints();
+    JointLimits limits(s);
+    limits.set(1, JointLimit::euler(Vec3(-1e-3f, -90, -180), Vec3(0.5f, 90, 180)));
+    const float degree = 3.14159265f / 180;
+    const Quat locked = s.joint(1).rest.rotation * quatFromEulerXYZ(Vec3(0.4f, 90, 100) * degree);
+    EXPECT_LT(limits.excessDegrees(1, locked), 1e-3);
+    EXPECT_LT(limits.clamp(1, locked).angularDistance(locked), 1e-5f);
+    std::mt19937 rng(3);
+    for (int k = 0; k < 300; ++k) {
+        const Quat q = (s.joint(1).rest.rotation * randomTurn(rng, 3.1f)).normalized();
+        const Quat c = limits.clamp(1, q);
+        EXPECT_LT(limits.excessDegrees(1, c), 1e-3) << k;
+        EXPECT_LT(limits.clamp(1, c).angularDistance(c), 1e-5f) << "clamping twice changes nothing";
+    }
+}
+
 TEST(JointLimits, SwingConeAndTwistAreKept) {
     const Skeleton s = threeJoints();
     JointLimits limits(s);

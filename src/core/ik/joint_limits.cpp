@@ -18,13 +18,16 @@ Quatd eulerQuat(const Vec3d& e) {
            Quatd(Eigen::AngleAxisd(e.x(), Vec3d::UnitX()));
 }
 
-// One Euler triple of q (R = Rz*Ry*Rx), y in [-pi/2, pi/2].
+// Below this cos(y), x and z turn about one axis (gimbal lock) as far as doubles can tell.
+constexpr double kGimbal = 1e-7;
+
+// One Euler triple of q (R = Rz*Ry*Rx), y in [-pi/2, pi/2]; in gimbal lock, all in x.
 Vec3d eulerOf(const Quatd& q) {
     const ik::Mat3d r = q.toRotationMatrix();
     const double cy = std::hypot(r(2, 1), r(2, 2));
     const double y = std::atan2(-r(2, 0), cy);
-    if (cy > 1e-9) return {std::atan2(r(2, 1), r(2, 2)), y, std::atan2(r(1, 0), r(0, 0))};
-    return {std::atan2(-r(1, 2), r(1, 1)), y, 0.0};  // gimbal lock: all of it in x
+    if (cy > kGimbal) return {std::atan2(r(2, 1), r(2, 2)), y, std::atan2(r(1, 0), r(0, 0))};
+    return {std::atan2(-r(1, 2), r(1, 1)), y, 0.0};
 }
 
 // a moved by whole turns to the place nearest the interval [lo, hi].
@@ -35,17 +38,36 @@ double wrapTowards(double a, double lo, double hi) {
 
 double outside(double a, double lo, double hi) { return a < lo ? lo - a : (a > hi ? a - hi : 0.0); }
 
-// The Euler triple of `relative` that the range [lo, hi] needs the least change of, and that change.
+// The Euler triple of `relative` that the box [lo, hi] needs the least change of, and that
+// change. A rotation has two triples, (x, y, z) and (x + pi, pi - y, z + pi); in gimbal
+// lock (y = +-pi/2) a whole family, x -+ z fixed, of which the box's own corners and edges
+// are tried.
 Vec3d nearestTriple(const Quatd& relative, const Vec3d& lo, const Vec3d& hi, double& change) {
     const Vec3d first = eulerOf(relative);
-    const Vec3d candidates[2] = {first, Vec3d(first.x() + kPi, kPi - first.y(), first.z() + kPi)};
+    Vec3d candidates[2 + 3 * 7];
+    int count = 0;
+    candidates[count++] = first;
+    candidates[count++] = Vec3d(first.x() + kPi, kPi - first.y(), first.z() + kPi);
+    if (std::cos(first.y()) <= kGimbal) {
+        // R depends on x - s z only (s = sin y = +-1): choose z, and x = c + s z.
+        const double sign = first.y() > 0 ? 1.0 : -1.0;
+        for (int turn = -1; turn <= 1; ++turn) {
+            const double c = first.x() - sign * first.z() + 2 * kPi * turn;
+            const double zs[7] = {lo.z(), hi.z(), std::clamp(0.0, lo.z(), hi.z()),
+                                  std::clamp(sign * (lo.x() - c), lo.z(), hi.z()),
+                                  std::clamp(sign * (hi.x() - c), lo.z(), hi.z()),
+                                  std::clamp(sign * (0.5 * (lo.x() + hi.x()) - c), lo.z(), hi.z()),
+                                  first.z()};
+            for (double z : zs) candidates[count++] = Vec3d(c + sign * z, first.y(), z);
+        }
+    }
     Vec3d best = first;
     change = 1e300;
-    for (const Vec3d& c : candidates) {
+    for (int k = 0; k < count; ++k) {
         Vec3d w;
         double cost = 0;
         for (int i = 0; i < 3; ++i) {
-            w[i] = wrapTowards(c[i], lo[i], hi[i]);
+            w[i] = wrapTowards(candidates[k][i], lo[i], hi[i]);
             const double o = outside(w[i], lo[i], hi[i]);
             cost += o * o;
         }
