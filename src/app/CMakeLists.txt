@@ -14,6 +14,7 @@ add_library(marionette_app_model STATIC
   document/pose_commands.cpp
   document/scene_commands.cpp
   tools/pane_view.cpp
+  tools/rotate_gizmo.cpp
   status_line.cpp
   directory_listing.cpp
   auto_weights_job.cpp

@@ -107,8 +107,8 @@ std::optional<PickHit> ScenePicker::pickMesh(const Scene& scene, const Ray& ray,
     return best;
 }
 
-std::optional<PickHit> ScenePicker::pickSkeleton(const Scene& scene, const Ray& ray, float jointRadius,
-                                                 float boneRadius) const {
+std::optional<PickHit> ScenePicker::pickSkeleton(const Scene& scene, const Ray& ray,
+                                                 const std::function<SkeletonPickSizes(const Instance&)>& sizes) const {
     std::optional<PickHit> best;
     float nearest = std::numeric_limits<float>::infinity();
     for (int i = 0; i < scene.size(); ++i) {
@@ -117,6 +117,8 @@ std::optional<PickHit> ScenePicker::pickSkeleton(const Scene& scene, const Ray& 
         const Skeleton& s = instance.character().skeleton;
         const AffineList& world = instance.jointWorld();
         const Ray local = intoCharacter(instance, ray);
+        const SkeletonPickSizes size = sizes(instance);
+        const float jointRadius = size.jointRadius, boneRadius = size.boneRadius;
         for (int j = 0; j < s.size(); ++j) {
             const Vec3 at = world[j].translation();
             float t = hitSphere(local, at, jointRadius);

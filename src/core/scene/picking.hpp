@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -34,6 +35,13 @@ struct PickHit {
     Vec3 barycentric = Vec3::Zero();    // mesh hits: the corners' shares
 };
 
+// How big the skeleton view draws an instance's joints and bones (its sphere radius and its
+// bones' half width).
+struct SkeletonPickSizes {
+    float jointRadius = 0.025f;
+    float boneRadius = 0.025f;
+};
+
 // The joint with the largest weight at `barycentric` in triangle `triangle` of the
 // character's mesh (each corner's weights blended by its share); -1 for a weightless triangle.
 int dominantJoint(const Character& character, int triangle, const Vec3& barycentric);
@@ -45,8 +53,13 @@ public:
     std::optional<PickHit> pickMesh(const Scene& scene, const Ray& ray, const SkinningMethod* methodOverride = nullptr);
     // The nearest joint sphere or bone of a visible instance's skeleton. A bone, from a
     // joint to its child, picks the joint it turns with (the parent); a sphere its joint.
-    // Sizes as the skeleton view draws them: sphere radius, bone half width (a capsule).
-    std::optional<PickHit> pickSkeleton(const Scene& scene, const Ray& ray, float jointRadius, float boneRadius) const;
+    // Sizes as the skeleton view draws each instance (bones as capsules of its half width).
+    std::optional<PickHit> pickSkeleton(const Scene& scene, const Ray& ray,
+                                        const std::function<SkeletonPickSizes(const Instance&)>& sizes) const;
+    // The same sizes for every instance.
+    std::optional<PickHit> pickSkeleton(const Scene& scene, const Ray& ray, float jointRadius, float boneRadius) const {
+        return pickSkeleton(scene, ray, [=](const Instance&) { return SkeletonPickSizes{jointRadius, boneRadius}; });
+    }
 
 private:
     struct Tree {
