@@ -1,5 +1,6 @@
 #include "core/scene/picking.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -109,37 +110,48 @@ std::optional<PickHit> ScenePicker::pickMesh(const Scene& scene, const Ray& ray,
 
 std::optional<PickHit> ScenePicker::pickSkeleton(const Scene& scene, const Ray& ray,
                                                  const std::function<SkeletonPickSizes(const Instance&)>& sizes) const {
+    // The joints first: a click on a joint's sphere picks it, even where one of its own bones
+    // comes out of the sphere towards the eye. A bone picks its parent joint where it is the
+    // nearest thing hit, and where the nearest sphere is not at one of its ends.
     std::optional<PickHit> best;
     float nearest = std::numeric_limits<float>::infinity();
+    int sphereInstance = -1, sphereJoint = -1;
+    auto take = [&](int instance, int joint, float t) {
+        nearest = t;
+        PickHit h;
+        h.joint = {instance, joint};
+        h.t = t;
+        h.point = ray.origin + t * ray.direction;
+        best = h;
+    };
+    for (int i = 0; i < scene.size(); ++i) {
+        const Instance& instance = scene.instances[i];
+        if (!instance.visible) continue;
+        const AffineList& world = instance.jointWorld();
+        const Ray local = intoCharacter(instance, ray);
+        const float radius = sizes(instance).jointRadius;
+        for (int j = 0; j < instance.character().skeleton.size(); ++j) {
+            const float t = hitSphere(local, world[j].translation(), radius);
+            if (t < nearest) {
+                take(i, j, t);
+                sphereInstance = i;
+                sphereJoint = j;
+            }
+        }
+    }
     for (int i = 0; i < scene.size(); ++i) {
         const Instance& instance = scene.instances[i];
         if (!instance.visible) continue;
         const Skeleton& s = instance.character().skeleton;
         const AffineList& world = instance.jointWorld();
         const Ray local = intoCharacter(instance, ray);
-        const SkeletonPickSizes size = sizes(instance);
-        const float jointRadius = size.jointRadius, boneRadius = size.boneRadius;
+        const float radius = sizes(instance).boneRadius;
         for (int j = 0; j < s.size(); ++j) {
-            const Vec3 at = world[j].translation();
-            float t = hitSphere(local, at, jointRadius);
-            int joint = j;
             const int parent = s.joint(j).parent;
-            if (parent >= 0) {
-                const float bone = hitCapsule(local, world[parent].translation(), at, boneRadius);
-                // A sphere drawn over its bone wins where both are hit at once.
-                if (bone < t) {
-                    t = bone;
-                    joint = parent;
-                }
-            }
-            if (t < nearest) {
-                nearest = t;
-                PickHit h;
-                h.joint = {i, joint};
-                h.t = t;
-                h.point = ray.origin + t * ray.direction;
-                best = h;
-            }
+            if (parent < 0) continue;
+            if (i == sphereInstance && (j == sphereJoint || parent == sphereJoint)) continue;
+            const float t = hitCapsule(local, world[parent].translation(), world[j].translation(), radius);
+            if (t < nearest) take(i, parent, t);
         }
     }
     return best;
