@@ -448,6 +448,42 @@ TEST(IkSolvers, ADraggedTargetChangesThePoseContinuously) {
     }
 }
 
+TEST(IkSolvers, ADraggedTargetChangesThePoseContinuouslyWithinTheLimits) {
+    // The same drag with the built-in human's limits, as the viewer's IK tool solves it
+    // (damped least squares, the wrist with its elbow, shoulder and chest): where the arm
+    // runs along its limits no joint may flip from one side of its range to another.
+    const CharacterPtr c = makeBuiltinCharacter("humanoid");
+    const Skeleton& s = c->skeleton;
+    const JointLimits limits = *builtinLimits(*c);
+    const int hand = s.find("l_wrist");
+    const float arm = 0.55f;
+    IkProblem problem;
+    problem.limits = &limits;
+    problem.settings.chainLength = 3;
+    problem.settings.tolerance = 1e-4f * skeletonSize(s);
+    problem.goals.push_back({});
+    problem.goals[0].effector = hand;
+    Pose pose = Pose::rest(s);
+    const Vec3 shoulder = positionOf(s, pose, s.find("l_shoulder"));
+    const int steps = 400;
+    float worst = 0, step = 0;
+    for (const float radius : {0.12f, 0.3f}) {
+        step = std::max(step, 2 * 3.14159265f * radius / steps);
+        for (int k = 0; k <= steps; ++k) {
+            const float angle = 2 * 3.14159265f * k / steps;
+            // Circles in front of the shoulder and across the body, some of them out of reach.
+            problem.goals[0].target = shoulder + Vec3(0.1f + radius * std::cos(angle), -0.2f + radius * std::sin(angle), 0.3f);
+            Pose before = pose;
+            solveWith(*findIkSolver("dls"), s, problem, pose);
+            if (k > 0) worst = std::max(worst, largestTurn(before, pose));
+            for (int j = 0; j < s.size(); ++j) ASSERT_LT(limits.excessDegrees(j, pose[j].rotation), 1e-2) << s.joint(j).name;
+        }
+    }
+    // Solved in the joints' Euler angles it turns about 1.6 times the target's step over the
+    // arm; clamped back into the ranges after each free turn, over 5 times.
+    EXPECT_LT(worst, 2.5f * step / arm) << "a step of " << worst << " rad for a target step of " << step;
+}
+
 TEST(IkChains, RunUpToTheLengthTheRootOrTheFirstPin) {
     const Skeleton s = makeBuiltinCharacter("humanoid")->skeleton;
     const SkeletonRanges ranges(s);

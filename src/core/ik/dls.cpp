@@ -2,13 +2,18 @@
 // and optionally its orientation, and every pin, solved together over the union of the
 // goals' chains.
 //
-// Each turning joint has three unknowns, a small rotation about the world axes; the root
-// may add three more, a translation. A goal's rows say how its effector moves for each. A
-// pinned joint that some turning joint above it would carry away is held: it gets rows too,
-// and its ancestors up to that joint turn to hold it. The pins are the first task: a step
-// is the least-squares step for the pins plus the damped step for the goals within what
-// leaves the pins still (the pins' null space). A held pin that does not turn for a goal
-// also keeps its world rotation, so a pinned foot stays flat on the floor.
+// Each turning joint has three unknowns: a small rotation about the world axes or, for a
+// joint with Euler ranges, its three Euler angles, so that its limits are bounds on them (an
+// angle at a bound that the step would push past it is held there, and the step solved
+// again without it). Clamping a free turn back into the ranges after each step instead let
+// a dragged hand flip the arm between two frames (a turn of 1.6 radians for a cursor step
+// of two pixels, in the Pose tool's test). The root may add three more unknowns, a
+// translation. A goal's rows say how its effector moves for each. A pinned joint that some
+// turning joint above it would carry away is held: it gets rows too, and its ancestors up
+// to that joint turn to hold it. The pins are the first task: a step is the least-squares
+// step for the pins plus the damped step for the goals within what leaves the pins still
+// (the pins' null space). A held pin that does not turn for a goal also keeps its world
+// rotation, so a pinned foot stays flat on the floor.
 //
 // After each step a few steps of the pins' task alone bring them back to within 1e-7 of
 // the skeleton's size (what the linear step leaves is of second order). The damping adapts:
@@ -45,6 +50,7 @@ constexpr double kPinTolerance = 1e-7;  // where the pins end
 constexpr int kPinSteps = 6;
 constexpr double kPinDamping = 1e-4;
 constexpr double kStartDamping = 0.05, kLeastDamping = 1e-6, kMostDamping = 1e3;
+constexpr int kActiveSetPasses = 4;
 
 // [v]x: the matrix of the cross product with v.
 Mat3d crossMatrix(const Vec3d& v) {
@@ -61,6 +67,12 @@ struct Node {
     bool frozen = false;      // held at a limit: its unknowns are out of the system for now
     bool clamped = false;     // the last step ran it into a limit
     bool movesPins = false;   // it lies on a held pin's way up
+    // A turning joint with Euler ranges: its unknowns are its three Euler angles (on top of
+    // its rest rotation), kept within the ranges, rather than a turn about the world axes.
+    bool euler = false;
+    Vec3d angles = Vec3d::Zero(), savedAngles = Vec3d::Zero(), lo = Vec3d::Zero(), hi = Vec3d::Zero();
+    Quatd rest = Quatd::Identity();
+    Mat3d eulerAxes = Mat3d::Identity();  // world axes the x, y and z angles turn about, now
     Vec3d translation, scale;
     Quatd rotation, saved, loaded;
     Quatd heldFrame;
@@ -104,6 +116,8 @@ private:
     void apply();
     void save();
     void restore();
+    // Marks the Euler angles at a bound that the step would push past it; true when any was new.
+    bool blockOutward();
 
     SkeletonRanges ranges_;
     std::vector<char> pinned_, turns_, held_, inNodes_;
@@ -111,6 +125,7 @@ private:
     std::vector<Node> nodes_;
     std::vector<Constraint> goals_, pins_;
     std::vector<char> affects_;  // constraint x node: does the node's unknowns move the constraint?
+    std::vector<char> blocked_;  // unknowns held at a bound this step (an Euler angle at its limit)
     int unknowns_ = 0, rootColumn_ = -1, rootNode_ = -1;
     int goalRows_ = 0, pinRows_ = 0;
     Vec3d rootSaved_ = Vec3d::Zero(), rootLoaded_ = Vec3d::Zero();
@@ -198,6 +213,12 @@ void DlsSolver::setUp(const Skeleton& skeleton, const IkProblem& problem, const 
         if (turns_[j]) {
             node.column = unknowns_;
             unknowns_ += 3;
+            if (limits_ && limits_->eulerRange(j, node.lo, node.hi)) {
+                node.euler = true;
+                node.rest = limits_->restRotation(j);
+                node.angles = limits_->nearestEuler(j, node.rotation).cwiseMax(node.lo).cwiseMin(node.hi);
+                node.savedAngles = node.angles;
+            }
         }
         node.holdsFrame = held_[j] && !turns_[j];
         node.heldFrame = rotationOf(world[j].linear().cast<double>());
@@ -269,6 +290,7 @@ void DlsSolver::setUp(const Skeleton& skeleton, const IkProblem& problem, const 
     pinsSolved_.resize(pinRows_, unknowns_);
     nullSpace_.resize(pinRows_ > 0 ? unknowns_ : 0, pinRows_ > 0 ? unknowns_ : 0);
     jProjected_.resize(goalRows_, unknowns_);
+    blocked_.assign(unknowns_, 0);
 }
 
 void DlsSolver::forward() {
@@ -281,6 +303,18 @@ void DlsSolver::forward() {
         if (node.holdsFrame) {
             node.rotation = (parentFrame.conjugate() * node.heldFrame).normalized();
             if (limits_) node.rotation = limits_->clamp(node.joint, node.rotation);  // as near as its range allows
+        }
+        if (node.euler) {
+            // R = rest * Rz(z) * Ry(y) * Rx(x): z turns about the rest frame's z, y about z's
+            // result's y, x last.
+            const Quatd z(Eigen::AngleAxisd(node.angles.z(), Vec3d::UnitZ()));
+            const Quatd y(Eigen::AngleAxisd(node.angles.y(), Vec3d::UnitY()));
+            const Quatd x(Eigen::AngleAxisd(node.angles.x(), Vec3d::UnitX()));
+            const Quatd restFrame = parentFrame * node.rest;
+            node.eulerAxes.col(2) = restFrame * Vec3d::UnitZ();
+            node.eulerAxes.col(1) = (restFrame * z) * Vec3d::UnitY();
+            node.eulerAxes.col(0) = (restFrame * z * y) * Vec3d::UnitX();
+            node.rotation = node.rest * z * y * x;
         }
         node.position = parentPosition + parentLinear * node.translation;
         node.frame = (parentFrame * node.rotation).normalized();
@@ -330,7 +364,15 @@ void DlsSolver::jacobian(const std::vector<Constraint>& constraints, int first, 
         for (int i = k.node; i >= 0; i = nodes_[i].parent) {
             if (!affects[i]) break;
             const Node& node = nodes_[i];
-            if (node.column >= 0 && !node.frozen) {
+            if (node.column >= 0 && !node.frozen && node.euler) {
+                // Each angle turns about its own axis a: the constraint moves by a x (at - node).
+                for (int e = 0; e < 3; ++e) {
+                    if (blocked_[node.column + e]) continue;
+                    const Vec3d a = node.eulerAxes.col(e);
+                    j.block<3, 1>(k.row, node.column + e) = w * a.cross(at - node.position);
+                    if (k.orientation) j.block<3, 1>(k.row + 3, node.column + e) = (w * k.orientationWeight * size_) * a;
+                }
+            } else if (node.column >= 0 && !node.frozen) {
                 // A turn w about the node moves the constraint by w x (at - node).
                 j.block<3, 3>(k.row, node.column) = -w * crossMatrix(at - node.position);
                 if (k.orientation) j.block<3, 3>(k.row + 3, node.column) = (w * k.orientationWeight * size_) * Mat3d::Identity();
@@ -397,6 +439,13 @@ void DlsSolver::apply() {
     if (shift * scale > kMaxShift * size_) scale = kMaxShift * size_ / shift;
     for (Node& node : nodes_) {
         if (node.column < 0) continue;
+        if (node.euler) {
+            // Within the ranges: a bound on each angle.
+            const Vec3d wanted = node.angles + scale * step_.segment<3>(node.column);
+            node.angles = wanted.cwiseMax(node.lo).cwiseMin(node.hi);
+            node.clamped = node.clamped || node.angles != wanted;
+            continue;
+        }
         const Quatd delta = rotationFromVector(scale * step_.segment<3>(node.column));
         const Quatd turned = (node.rotation * (node.frame.conjugate() * delta * node.frame)).normalized();
         node.rotation = limits_ ? limits_->clamp(node.joint, turned) : turned;
@@ -405,13 +454,34 @@ void DlsSolver::apply() {
     if (rootColumn_ >= 0) nodes_[rootNode_].translation += scale * step_.segment<3>(rootColumn_);
 }
 
+bool DlsSolver::blockOutward() {
+    bool any = false;
+    for (const Node& node : nodes_) {
+        if (!node.euler || node.frozen) continue;
+        for (int e = 0; e < 3; ++e) {
+            const int u = node.column + e;
+            const double step = step_[u];
+            const bool atLow = node.angles[e] <= node.lo[e] + 1e-12 && step < 0;
+            const bool atHigh = node.angles[e] >= node.hi[e] - 1e-12 && step > 0;
+            if (!blocked_[u] && (atLow || atHigh)) blocked_[u] = 1, any = true;
+        }
+    }
+    return any;
+}
+
 void DlsSolver::save() {
-    for (Node& node : nodes_) node.saved = node.rotation;
+    for (Node& node : nodes_) {
+        node.saved = node.rotation;
+        node.savedAngles = node.angles;
+    }
     if (rootColumn_ >= 0) rootSaved_ = nodes_[rootNode_].translation;
 }
 
 void DlsSolver::restore() {
-    for (Node& node : nodes_) node.rotation = node.saved;
+    for (Node& node : nodes_) {
+        node.rotation = node.saved;
+        node.angles = node.savedAngles;
+    }
     if (rootColumn_ >= 0) nodes_[rootNode_].translation = rootSaved_;
 }
 
@@ -430,9 +500,15 @@ const IkReport& DlsSolver::solve(const Skeleton& skeleton, const IkProblem& prob
     for (Node& node : nodes_) node.frozen = false;
     while (iterations < most && unknowns_ > 0 && !(goalsReached(tolerance) && pins <= pinTolerance)) {
         ++iterations;
-        jacobian(goals_, 0, 1.0, jGoals_);
-        jacobian(pins_, static_cast<int>(goals_.size()), 1.0, jPins_);
-        goalStep(damping);
+        // The step, and again without the angles it would push past their bounds (those
+        // held there), until none would.
+        std::fill(blocked_.begin(), blocked_.end(), 0);
+        for (int pass = 0; pass < kActiveSetPasses; ++pass) {
+            jacobian(goals_, 0, 1.0, jGoals_);
+            jacobian(pins_, static_cast<int>(goals_.size()), 1.0, jPins_);
+            goalStep(damping);
+            if (!blockOutward()) break;
+        }
         save();
         for (Node& node : nodes_) node.clamped = false;
         apply();

@@ -175,6 +175,21 @@ Quat JointLimits::clamp(int joint, const Quat& localRotation) const {
     return clamp(joint, ik::toDouble(localRotation)).cast<float>();
 }
 
+bool JointLimits::eulerRange(int joint, Vec3d& lo, Vec3d& hi) const {
+    const JointLimit& l = limits_[joint];
+    if (l.kind != JointLimit::Kind::Euler) return false;
+    lo = l.minDegrees.cast<double>() * kDegree;
+    hi = l.maxDegrees.cast<double>() * kDegree;
+    return true;
+}
+
+Vec3d JointLimits::nearestEuler(int joint, const Quatd& localRotation) const {
+    Vec3d lo, hi;
+    if (!eulerRange(joint, lo, hi)) lo = hi = Vec3d::Zero();
+    double change = 0;
+    return nearestTriple((rest_[joint].conjugate() * localRotation).normalized(), lo, hi, change);
+}
+
 double JointLimits::excessDegrees(int joint, const Quat& localRotation) const {
     const JointLimit& l = limits_[joint];
     if (!l.limited()) return 0.0;

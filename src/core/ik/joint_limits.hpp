@@ -54,6 +54,14 @@ public:
     // How far a local rotation lies outside the joint's range, in degrees (0 inside).
     double excessDegrees(int joint, const Quat& localRotation) const;
 
+    // For a joint with Euler ranges: the ranges in radians (false for any other joint), and
+    // of a local rotation's Euler triples (on top of the rest rotation) the one nearest them,
+    // not clamped. What damped least squares solves in for such a joint: its bounds are then
+    // bounds on its unknowns.
+    bool eulerRange(int joint, ik::Vec3d& lo, ik::Vec3d& hi) const;
+    ik::Vec3d nearestEuler(int joint, const ik::Quatd& localRotation) const;
+    const ik::Quatd& restRotation(int joint) const { return rest_[joint]; }
+
     friend bool operator==(const JointLimits& a, const JointLimits& b) { return a.limits_ == b.limits_; }
 
 private:
