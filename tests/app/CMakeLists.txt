@@ -11,11 +11,14 @@ marionette_add_gtest(app_tests
     status_line_test.cpp
     directory_listing_test.cpp
     auto_weights_job_test.cpp
+    rotate_gizmo_test.cpp
   LIBS marionette_app_model)
 
 marionette_add_gtest(viewer_tools_tests
   SOURCES tools_test.cpp
   LIBS marionette_app)
+# The Pose tool (picking, rotate gizmo, IK drags) through the same interface.
+marionette_add_gtest(pose_tool_tests SOURCES pose_tool_test.cpp LIBS marionette_app)
 
 # The window itself: needs Xvfb, xdotool and ImageMagick (scripts/install-deps.sh test).
 # Other window tests source window_lib.sh the same way (see the top of that file).
