@@ -27,3 +27,7 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
 set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The Pose tool's window test: picking, an IK drag of the hand, Ctrl+Z, a pinned foot.
+marionette_add_shell_test(ik_window ${CMAKE_CURRENT_SOURCE_DIR}/ik_window_test.sh)
+set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

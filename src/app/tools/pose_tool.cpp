@@ -579,6 +579,7 @@ private:
         } else {
             ImGui::SetNextItemWidth(-80);
             ImGui::SliderInt("Chain", &chain_, 0, 12, chain_ == 0 ? "to the root" : "%d joints");
+            ctx.probe.item("pose:chain");
         }
         ImGui::SetNextItemWidth(-80);
         ImGui::SliderInt("Iterations", &iterations_, 0, 500, iterations_ == 0 ? "default" : "%d");
@@ -704,7 +705,7 @@ private:
 
     // The panel's settings.
     int solver_ = int(findIkSolver("dls") - ikSolvers().data());  // damped least squares: any chain, pins held
-    int chain_ = 3;  // a hand: wrist, elbow, shoulder (0: to the root, the body leans)
+    int chain_ = 3;  // for a wrist: the elbow, shoulder and chest turn (0: up to the root)
     int iterations_ = 0;
     float softness_ = 0.05f;
     bool moveRoot_ = false;
