@@ -131,5 +131,21 @@ TEST(GizmoDrag, ATypedNumberIsTheAngleExactly) {
     EXPECT_NEAR(Eigen::AngleAxisf(free.rotation()).angle(), kPi / 2, 1e-5f);
 }
 
+TEST(LimitArc, RunsFromTheLowBoundToTheHighOneAboutTheAxisThroughWhereTheJointIsNow) {
+    // An angle about z at 30 degrees within [-90, 45]: the reference (where the point is now)
+    // is x; the low end lies 120 degrees clockwise of it, the high end 15 counterclockwise.
+    const Vec3 c(1, 2, 3);
+    const LimitArc arc = limitArc(c, 2.0f, Vec3::UnitZ(), Vec3::UnitX(), 30 * kPi / 180, -90 * kPi / 180, 45 * kPi / 180);
+    ASSERT_GE(arc.points.size(), 3u);
+    EXPECT_TRUE(arc.now.isApprox(c + 2.0f * Vec3::UnitX(), 1e-5f));
+    const float a = -120 * kPi / 180, b = 15 * kPi / 180;
+    EXPECT_TRUE(arc.points.front().isApprox(c + 2.0f * Vec3(std::cos(a), std::sin(a), 0), 1e-5f)) << arc.points.front().transpose();
+    EXPECT_TRUE(arc.points.back().isApprox(c + 2.0f * Vec3(std::cos(b), std::sin(b), 0), 1e-5f)) << arc.points.back().transpose();
+    for (const Vec3& p : arc.points) {
+        EXPECT_NEAR((p - c).norm(), 2.0f, 1e-5f);
+        EXPECT_NEAR(p.z(), c.z(), 1e-5f) << "in the plane of the axis' ring";
+    }
+}
+
 }  // namespace
 }  // namespace marionette::app

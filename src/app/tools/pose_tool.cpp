@@ -63,6 +63,7 @@ constexpr unsigned kTarget = IM_COL32(255, 80, 200, 255);
 constexpr unsigned kAxisColors[3] = {IM_COL32(235, 70, 70, 255), IM_COL32(90, 210, 90, 255), IM_COL32(80, 140, 255, 255)};
 constexpr unsigned kActive = IM_COL32(255, 255, 255, 255);
 constexpr unsigned kTrackball = IM_COL32(220, 220, 220, 110);
+constexpr unsigned kLimitColors[3] = {IM_COL32(235, 70, 70, 120), IM_COL32(90, 210, 90, 120), IM_COL32(80, 140, 255, 120)};
 
 Quat rotationOf(const Mat3& m) {
     Mat3 r = m;
@@ -165,7 +166,10 @@ public:
             overlay.dot(at, 5.0f, kPin);
         }
         if (hover_ && drag_ == DragKind::None) drawHover(doc, overlay, *hover_);
-        if (!ik_ || drag_ == DragKind::Rotate || drag_ == DragKind::MoveRoot) drawGizmo(ctx, overlay);
+        if (!ik_ || drag_ == DragKind::Rotate || drag_ == DragKind::MoveRoot) {
+            drawGizmo(ctx, overlay);
+            drawLimitArcs(ctx, overlay);
+        }
         if (drag_ == DragKind::Ik) {
             overlay.line(placed(doc, ikJoint_), ikTargetWorld_, kTarget, 1.5f);
             const auto c = pane.toScreen(ikTargetWorld_);
@@ -649,6 +653,38 @@ private:
                 overlay.dot(tip, 5.0f, kAxisColors[a]);
             }
             overlay.dot(g.center, 5.0f, kActive);
+        }
+    }
+
+    // The gizmo's joint's Euler ranges, as arcs just outside its rings: each angle's range
+    // about that angle's own axis (z about the rest frame's z, y about the z-turned y, x
+    // last), with a dot where the joint is now.
+    void drawLimitArcs(ToolContext& ctx, const Overlay& overlay) {
+        const Document& doc = ctx.document;
+        const std::optional<JointRef> joint = drag_ == DragKind::Rotate ? editJoint_ : gizmoJoint(doc);
+        if (!joint) return;
+        const Instance& instance = doc.instance(joint->instance);
+        const JointLimits* limits = limitsFor(instance.character());
+        ik::Vec3d lo, hi;
+        if (!limits || !limits->eulerRange(joint->joint, lo, hi)) return;
+        const Quat local = instance.pose()[joint->joint].rotation;
+        const Vec3 now = limits->nearestEuler(joint->joint, ik::Quatd(local.cast<double>())).cast<float>();
+        const Affine frame = placedFrame(doc, *joint);
+        const Mat3 parent = frame.rotation() * local.toRotationMatrix().transpose();
+        const Mat3 rest = parent * limits->restRotation(joint->joint).cast<float>().toRotationMatrix();
+        const Mat3 z = Eigen::AngleAxisf(now.z(), Vec3::UnitZ()).toRotationMatrix();
+        const Mat3 y = Eigen::AngleAxisf(now.y(), Vec3::UnitY()).toRotationMatrix();
+        const Mat3 x = Eigen::AngleAxisf(now.x(), Vec3::UnitX()).toRotationMatrix();
+        // Each angle's axis, and a direction across it that turns with that angle alone.
+        const Vec3 axes[3] = {rest * z * y * Vec3::UnitX(), rest * z * Vec3::UnitY(), rest * Vec3::UnitZ()};
+        const Vec3 across[3] = {rest * z * y * x * Vec3::UnitY(), rest * z * y * Vec3::UnitX(), rest * z * Vec3::UnitX()};
+        const RotateGizmo g = RotateGizmo::at(overlay.pane(), frame, frame_);
+        for (int a = 0; a < 3; ++a) {
+            if (hi[a] - lo[a] >= 2.0 * 3.14159265358979) continue;  // no limit on this angle
+            const LimitArc arc = limitArc(g.center, 1.12f * g.radius, axes[a].normalized(), across[a].normalized(), now[a],
+                                          float(lo[a]), float(hi[a]));
+            overlay.polyline(arc.points, kLimitColors[a], false, 5.0f);
+            overlay.dot(arc.now, 4.0f, kAxisColors[a]);
         }
     }
 

@@ -162,4 +162,16 @@ std::string GizmoDrag::describe() const {
     return what + angle;
 }
 
+LimitArc limitArc(const Vec3& center, float radius, const Vec3& axis, const Vec3& reference, float now, float lo,
+                  float hi, int samples) {
+    LimitArc arc;
+    arc.now = center + radius * reference;
+    arc.points.reserve(samples + 1);
+    for (int k = 0; k <= samples; ++k) {
+        const float angle = lo + (hi - lo) * float(k) / float(samples);
+        arc.points.push_back(center + radius * (Eigen::AngleAxisf(angle - now, axis) * reference));
+    }
+    return arc;
+}
+
 }  // namespace marionette::app

@@ -86,4 +86,15 @@ private:
     std::string typed_;
 };
 
+// A joint's Euler range drawn on its gizmo: the arc that a point of the gizmo's radius sweeps
+// about the angle's (world) axis as the angle runs from its low bound to its high bound, and
+// where the point is now. `reference` is the direction (perpendicular to `axis`, unit) the
+// point has at the angle's current value `now`; angles in radians.
+struct LimitArc {
+    std::vector<Vec3> points;  // from the low bound to the high bound
+    Vec3 now = Vec3::Zero();
+};
+LimitArc limitArc(const Vec3& center, float radius, const Vec3& axis, const Vec3& reference, float now, float lo,
+                  float hi, int samples = 48);
+
 }  // namespace marionette::app
