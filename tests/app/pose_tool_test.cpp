@@ -96,6 +96,24 @@ TEST_F(PoseToolTest, AClickOnTheMeshSelectsTheJointItFollowsMost) {
     EXPECT_FALSE(pressAt(Vec2(20, 20)));
 }
 
+TEST_F(PoseToolTest, ADragOnALimbTurnsItOnlyWhenItsJointIsSelected) {
+    // Nothing selected: a drag on the forearm orbits the camera, and changes nothing else.
+    const Vec2 forearm = screen(0.5f * (world("l_elbow") + world("l_wrist")));
+    const float yaw = camera_.yaw;
+    drag(forearm, forearm + Vec2(80, 10));
+    EXPECT_NE(camera_.yaw, yaw) << "the camera did not orbit";
+    EXPECT_TRUE(isRestPose(skeleton(), doc_.instance(0).pose()));
+    EXPECT_FALSE(doc_.history().canUndo());
+    EXPECT_TRUE(doc_.selection().joints().empty());
+    // The elbow selected: the same drag turns it.
+    camera_.yaw = yaw;
+    select("l_elbow");
+    drag(forearm, forearm + Vec2(80, 10));
+    EXPECT_EQ(camera_.yaw, yaw);
+    EXPECT_FALSE(isRestPose(skeleton(), doc_.instance(0).pose()));
+    EXPECT_EQ(doc_.history().undoLabel(), "Rotate l_elbow");
+}
+
 TEST_F(PoseToolTest, InTheSkeletonViewSpheresAndBonesArePicked) {
     showSkeleton();
     const Vec2 knee = screen("l_knee");

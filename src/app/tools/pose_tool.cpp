@@ -7,8 +7,8 @@
 //
 // Rotate mode (the default). The selected joint wears the rotate gizmo: three rings about
 // its axes (its own frame, or the world's: `l`) and a trackball inside. Drag a ring to turn
-// about its axis, the trackball or anywhere on the limb to turn freely; while dragging, x, y
-// and z constrain the axis and a typed number sets the angle (rotate_gizmo.hpp). The root's
+// about its axis, the trackball or anywhere on its limb to turn freely (a drag on another limb
+// orbits the camera, as off the character); while dragging, x, y and z constrain the axis and a typed number sets the angle (rotate_gizmo.hpp). The root's
 // gizmo also has arrows and a center dot: drag them to move it. Every turn goes through the
 // joint's limits.
 //
@@ -73,7 +73,7 @@ Quat rotationOf(const Mat3& m) {
 }
 
 // What a drag does.
-enum class DragKind { None, Pending, Rotate, MoveRoot, Ik };
+enum class DragKind { None, Pending, Rotate, MoveRoot, Ik, Orbit };
 
 class PoseTool final : public Tool {
 public:
@@ -253,6 +253,11 @@ private:
         if (!hit) return false;  // the camera's
         pressed_ = *hit;
         drag_ = DragKind::Pending;
+        // In rotate mode a drag on the selected joint's limb turns it freely; a drag anywhere
+        // else on the character orbits the camera, as a left-drag does off it (a click still
+        // selects).
+        const std::optional<JointRef> selected = gizmoJoint(ctx.document);
+        orbitIfDragged_ = !ik_ && !(selected && *selected == *hit);
         return true;
     }
 
@@ -271,8 +276,21 @@ private:
         const Vec2 at(float(e.x), float(e.y));
         if (drag_ == DragKind::Pending) {
             if ((at - pressAt_).norm() < kDragStart) return true;
-            begin(ctx, *pane);
-            if (drag_ == DragKind::Pending) return true;
+            if (orbitIfDragged_) {
+                drag_ = DragKind::Orbit;
+                orbitFrom_ = pressAt_;
+            } else {
+                begin(ctx, *pane);
+                if (drag_ == DragKind::Pending) return true;
+            }
+        }
+        if (drag_ == DragKind::Orbit) {
+            // The camera wants framebuffer pixels, the events are in window units.
+            const float scale = float(pane->viewport().width) / std::max(pane->rect().width(), 1.0f);
+            ctx.camera.drag(render::MouseButton::Left, (at.x() - orbitFrom_.x()) * scale, (at.y() - orbitFrom_.y()) * scale,
+                            pane->viewport());
+            orbitFrom_ = at;
+            return true;
         }
         if (drag_ == DragKind::Rotate) {
             gizmo_.moveTo(at, *pane);
@@ -338,13 +356,13 @@ private:
 
     void finish(ToolContext& ctx) {
         if (drag_ == DragKind::None) return;
-        if (drag_ != DragKind::Pending) ctx.document.sealHistory();
+        if (drag_ != DragKind::Pending && drag_ != DragKind::Orbit) ctx.document.sealHistory();
         drag_ = DragKind::None;
         hover_.reset();
     }
 
     void cancel(ToolContext& ctx) {
-        if (drag_ != DragKind::Pending && drag_ != DragKind::None) {
+        if (drag_ != DragKind::Pending && drag_ != DragKind::None && drag_ != DragKind::Orbit) {
             // Back to where the drag began: merged into the drag's edit, which then changes nothing.
             ctx.document.perform(PoseEdit::toPose(ctx.document, editJoint_.instance, startPose_, label_, gesture_));
             ctx.document.sealHistory();
@@ -695,6 +713,7 @@ private:
             case DragKind::Rotate: return "rotate";
             case DragKind::MoveRoot: return "move";
             case DragKind::Ik: return "ik";
+            case DragKind::Orbit: return "orbit";
         }
         return "none";
     }
@@ -724,6 +743,8 @@ private:
     DragKind drag_ = DragKind::None;
     ScreenRect paneRect_;
     Vec2 pressAt_ = Vec2::Zero();
+    bool orbitIfDragged_ = false;  // a press on a limb other than the selected joint's
+    Vec2 orbitFrom_ = Vec2::Zero();
     int pressMods_ = 0;
     JointRef pressed_, editJoint_;
     Pose startPose_;
