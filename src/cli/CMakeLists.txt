@@ -7,6 +7,7 @@ add_library(marionette_cli_commands STATIC
   pose_command.cpp
   joints_command.cpp
   retarget_command.cpp
+  ik_command.cpp
   bench_command.cpp
   weights_command.cpp
   check_command.cpp

@@ -9,6 +9,7 @@ const Subcommand kSubcommands[] = {
     {"pose", addPoseCommand},
     {"joints", addJointsCommand},
     {"retarget", addRetargetCommand},
+    {"ik", addIkCommand},
 #ifdef MARIONETTE_HAVE_RENDER
     {"render", addRenderCommand},
 #endif

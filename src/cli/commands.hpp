@@ -20,6 +20,7 @@ void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
 void addJointsCommand(CLI::App& app);
 void addRetargetCommand(CLI::App& app);  // a clip onto another skeleton (retarget_command.cpp)
+void addIkCommand(CLI::App& app);     // inverse kinematics to a pose file (ik_command.cpp)
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);

@@ -18,4 +18,5 @@ target_sources(marionette_core PRIVATE
   io/keys/keys_format.cpp
   io/bvh/bvh_reader.cpp
   io/bvh/bvh_format.cpp
+  io/limits/limits_file.cpp
 )
