@@ -7,6 +7,7 @@
 
 #include "core/io/builtin_format.hpp"
 #include "core/io/course/course_format.hpp"
+#include "core/io/gltf/gltf_format.hpp"
 #include "core/io/obj/obj_format.hpp"
 
 namespace marionette {
@@ -16,10 +17,12 @@ namespace {
 const AssetFormat kFormats[] = {
     builtinFormat(),
     courseFormat(),
+    gltfFormat(),
 };
 
 const AssetWriter kWriters[] = {
     objRestMeshWriter(),
+    gltfWriter(),
 };
 
 }  // namespace

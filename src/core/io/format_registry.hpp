@@ -26,7 +26,7 @@ struct AssetFormat {
 
 // How an asset is written: by the output's extension (convert, pose -o, weights -o).
 struct AssetWriterOptions {
-    int character = 0;  // which of the asset's characters (formats that hold one)
+    int character = 0;  // which of the asset's characters; -1: all (glTF), in formats that hold several
 };
 struct AssetWriter {
     const char* id;

@@ -14,4 +14,10 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_reader.cpp
   io/obj/obj_writer.cpp
   io/obj/obj_format.cpp
+  io/image_file.cpp
+  io/mapped_file.cpp
 )
+# Images for textures (stb_image), in the core: no GL needed to read them.
+pkg_check_modules(CORE_STB REQUIRED IMPORTED_TARGET stb)
+target_link_libraries(marionette_core PRIVATE PkgConfig::CORE_STB)
+include(${CMAKE_CURRENT_LIST_DIR}/gltf/sources.cmake)

@@ -24,7 +24,18 @@ void validateCharacter(const Character& c, const std::string& source) {
         throw InputError(source, 0,
                          std::to_string(c.inverseBinds.size()) + " inverse bind matrices for " +
                              std::to_string(c.skeleton.size()) + " joints");
-    if (!c.mesh.uvs.empty() && c.mesh.uvs.size() != c.mesh.positions.size())
+    if (!c.mesh.uvTriangles.empty()) {
+        if (c.mesh.uvTriangles.size() != c.mesh.triangles.size())
+            throw InputError(source, 0,
+                             std::to_string(c.mesh.uvTriangles.size()) + " texture coordinate triangles for " +
+                                 std::to_string(c.mesh.triangleCount()) + " triangles");
+        for (const Triangle& t : c.mesh.uvTriangles)
+            for (std::uint32_t i : t)
+                if (i >= c.mesh.uvs.size())
+                    throw InputError(source, 0,
+                                     "texture coordinate " + std::to_string(i) + " out of range (there are " +
+                                         std::to_string(c.mesh.uvs.size()) + ")");
+    } else if (!c.mesh.uvs.empty() && c.mesh.uvs.size() != c.mesh.positions.size())
         throw InputError(source, 0,
                          std::to_string(c.mesh.uvs.size()) + " texture coordinates for " +
                              std::to_string(c.mesh.vertexCount()) + " vertices");

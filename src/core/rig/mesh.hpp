@@ -25,7 +25,13 @@ struct MeshPart {
 struct Mesh {
     std::vector<Vec3> positions;
     std::vector<Triangle> triangles;
-    std::vector<Vec2> uvs;        // empty, or one per vertex (texture coordinates, v up)
+    // Texture coordinates (v up): empty; or one per vertex, when uvTriangles is empty; or,
+    // where a vertex has different coordinates on different faces (a UV seam, as OBJ files
+    // and the built-ins' tubes have them), a pool that uvTriangles indexes per corner:
+    // triangle t's corners have uvs[uvTriangles[t][0..2]]. uv_seams.hpp splits such a mesh
+    // into per-vertex coordinates for the GPU and for glTF.
+    std::vector<Vec2> uvs;
+    std::vector<Triangle> uvTriangles;
     std::vector<MeshPart> parts;  // empty: the whole mesh is one part with the default material
 
     int vertexCount() const { return static_cast<int>(positions.size()); }

@@ -6,4 +6,5 @@ target_sources(marionette_core PRIVATE
   rig/skin_weights.cpp
   rig/character.cpp
   rig/rig_check.cpp
+  rig/uv_seams.cpp
 )
