@@ -8,6 +8,7 @@ add_library(marionette_cli_commands STATIC
   bench_command.cpp
   weights_command.cpp
   check_command.cpp
+  convert_command.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(marionette_cli_commands PUBLIC marionette_core CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@ const Subcommand kSubcommands[] = {
 #endif
     {"weights", addWeightsCommand},
     {"check", addCheckCommand},
+    {"convert", addConvertCommand},
     {"bench", addBenchCommand},
 #ifdef MARIONETTE_HAVE_VIEWER
     {"view", addViewerCommands},

@@ -22,6 +22,7 @@ void addJointsCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
+void addConvertCommand(CLI::App& app);  // `convert IN OUT` (convert_command.cpp)
 #ifdef MARIONETTE_HAVE_RENDER
 void addRenderCommand(CLI::App& app);  // a picture, offscreen (render_command.cpp)
 #endif

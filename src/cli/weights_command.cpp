@@ -9,6 +9,8 @@
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
 #include "core/io/course/attach_reader.hpp"
+#include "core/io/format_registry.hpp"
+#include "core/io/rest_binding.hpp"
 #include "core/weights/bone_heat.hpp"
 #include "core/weights/weight_agreement.hpp"
 
@@ -57,7 +59,13 @@ private:
 void run(const WeightsArgs& a) {
     AssetSpec spec = a.model.spec();
     spec.weightsOptional = true;  // bone heat needs only the skeleton and the mesh
-    const CharacterPtr in = loadCharacter(spec);
+    const AssetWriter* writer = findAssetWriter(a.output);
+    const bool wholeCharacter = writer && std::string(writer->id) == "gltf";
+    if (!wholeCharacter && lowerExtension(a.output) != ".attach")
+        throw CLI::ValidationError("--output", "'" + a.output + "': .attach (the weights), or .glb or .gltf (the character with them)");
+    // Bone heat needs the mesh where the skeleton's rest pose is: a file bound in another
+    // pose (glTF, FBX) is rebound to its rest pose first (the skinned rest pose is the same).
+    const CharacterPtr in = boundAtRest(loadCharacter(spec));
     if (!in->hasMesh()) throw std::invalid_argument(spec.describe() + ": no mesh to weight (give --mesh or a MODEL prefix)");
     ProgressBar bar(a.progress);
     BoneHeatOptions options = a.heat;
@@ -71,7 +79,17 @@ void run(const WeightsArgs& a) {
     const auto root = static_cast<std::uint32_t>(in->skeleton.root());
     int rootWeighted = 0;
     for (int v = 0; v < result.weights.vertexCount(); ++v) rootWeighted += result.weights.weight(v, root) > 0.0f;
-    writeAttach(a.output, result.weights, in->skeleton.size());
+    if (wholeCharacter) {
+        auto out = std::make_shared<Character>(*in);
+        out->weights = result.weights;
+        Asset asset;
+        asset.source = spec.describe();
+        asset.characters.push_back(std::move(out));
+        writer->write(asset, a.output, {});
+        rootWeighted = 0;  // glTF keeps the root's weights
+    } else {
+        writeAttach(a.output, result.weights, in->skeleton.size());
+    }
 
     const SkinWeights& w = result.weights;
     std::printf("wrote %s: %d vertices, %d joints, up to %d influences per vertex, computed in %.3f s\n",
@@ -99,7 +117,7 @@ void addWeightsCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("weights", "Compute skinning weights automatically (bone heat diffusion) and write .attach");
     auto a = std::make_shared<WeightsArgs>();
     a->model.add(*cmd);
-    cmd->add_option("-o,--output", a->output, "Output weights (.attach)")->required();
+    cmd->add_option("-o,--output", a->output, "Output: .attach (the weights), or .glb/.gltf (the character with its new weights)")->required();
     cmd->add_option("--max-influences", a->heat.maxInfluences, "Keep at most this many joints per vertex")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));

@@ -7,5 +7,10 @@ marionette_add_gtest(io_tests
   SOURCES
     test_gltf.cpp
     gltf_reader_test.cpp
+    gltf_round_trip_test.cpp
   LIBS marionette_core nlohmann_json::nlohmann_json
   ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports})
+
+# The hand-made files on disk, for the shell tests and the validator.
+add_executable(write_test_gltf write_test_gltf.cpp test_gltf.cpp)
+target_link_libraries(write_test_gltf PRIVATE marionette_core nlohmann_json::nlohmann_json)

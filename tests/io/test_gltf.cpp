@@ -209,7 +209,8 @@ File richCharacter() {
         p0.push_back(around(bindWorld(joints[std::size_t(j)]), 0.05 * k, 0.1, -0.02 * k));
         if (k < 4) {
             std::vector<Influence> eight;
-            for (int q = 0; q < 8; ++q) eight.push_back({(q + k) % 8, 0.05 + 0.02 * q});
+            const double w8[8] = {0.25, 0.1875, 0.15625, 0.125, 0.09375, 0.0625, 0.0625, 0.0625};  // sum 1 exactly
+            for (int q = 0; q < 8; ++q) eight.push_back({(q + k) % 8, w8[q]});
             i0.push_back(eight);
         } else {
             i0.push_back({{j, 0.7}, {(j + 1) % 8, 0.3}});

@@ -23,6 +23,7 @@ const AssetFormat kFormats[] = {
 const AssetWriter kWriters[] = {
     objRestMeshWriter(),
     gltfWriter(),
+    courseWriter(),
 };
 
 }  // namespace

@@ -27,6 +27,7 @@ struct AssetFormat {
 // How an asset is written: by the output's extension (convert, pose -o, weights -o).
 struct AssetWriterOptions {
     int character = 0;  // which of the asset's characters; -1: all (glTF), in formats that hold several
+    std::vector<std::string>* notes = nullptr;  // where a writer says what it had to change (convert prints them)
 };
 struct AssetWriter {
     const char* id;

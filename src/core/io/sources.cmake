@@ -9,6 +9,7 @@ target_sources(marionette_core PRIVATE
   io/format_registry.cpp
   io/builtin_format.cpp
   io/course/course_format.cpp
+  io/course/course_writer.cpp
   io/course/skel_reader.cpp
   io/course/attach_reader.cpp
   io/obj/obj_reader.cpp
@@ -16,6 +17,7 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_format.cpp
   io/image_file.cpp
   io/mapped_file.cpp
+  io/rest_binding.cpp
 )
 # Images for textures (stb_image), in the core: no GL needed to read them.
 pkg_check_modules(CORE_STB REQUIRED IMPORTED_TARGET stb)

@@ -1,10 +1,12 @@
 #include "core/io/course/course_format.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/io/course/attach_reader.hpp"
+#include "core/io/course/course_writer.hpp"
 #include "core/io/course/skel_reader.hpp"
 #include "core/io/obj/obj_reader.hpp"
 
@@ -84,6 +86,22 @@ AssetFormat courseFormat() {
             return !spec.model.empty() && std::filesystem::exists(prefixOf(spec.model) + ".skel");
         },
         readCourse,
+    };
+}
+
+AssetWriter courseWriter() {
+    return {
+        "course",
+        "course files: a prefix P for P.skel, P.obj and P.attach (rest rotations baked into translations, or refused)",
+        {},
+        [](const Asset& asset, const std::string& prefix, const AssetWriterOptions& options) {
+            const int i = std::max(options.character, 0);
+            if (i >= static_cast<int>(asset.characters.size()))
+                throw std::invalid_argument(asset.source + ": no character " + std::to_string(i));
+            std::vector<std::string> notes;
+            writeCourseFiles(*asset.characters[std::size_t(i)], prefix, notes);
+            if (options.notes) options.notes->insert(options.notes->end(), notes.begin(), notes.end());
+        },
     };
 }
 

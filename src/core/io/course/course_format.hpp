@@ -11,5 +11,7 @@
 namespace marionette {
 
 AssetFormat courseFormat();
+// `convert IN PREFIX --format course`: PREFIX.skel, PREFIX.obj, PREFIX.attach (course_writer.hpp).
+AssetWriter courseWriter();
 
 }  // namespace marionette

@@ -90,7 +90,6 @@ std::vector<int> writeCharacter(GltfBuilder& b, TextureTable& textures, const Ch
         nodeOfJoint[std::size_t(j)] = b.append("nodes", std::move(node));
     }
     sceneNodes.push_back(base + s.root());
-    if (!c.hasMesh() || c.mesh.triangleCount() == 0) return nodeOfJoint;
 
     // Inverse binds, column-major, one MAT4 per joint.
     std::vector<float> binds;
@@ -109,6 +108,8 @@ std::vector<int> writeCharacter(GltfBuilder& b, TextureTable& textures, const Ch
                                         {"inverseBindMatrices", bindAccessor},
                                         {"skeleton", base + s.root()},
                                         {"joints", std::move(joints)}});
+    // A skeleton without a mesh keeps its skin (nothing uses it): read back, it is a character again.
+    if (!c.hasMesh() || c.mesh.triangleCount() == 0) return nodeOfJoint;
 
     // Vertices: the mesh's own, then the copies that UV seams need.
     const Mesh& mesh = c.mesh;

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "core/io/obj/obj_writer.hpp"
+#include "core/scene/instance.hpp"
 
 namespace marionette {
 
@@ -12,10 +13,15 @@ AssetWriter objRestMeshWriter() {
         "Wavefront OBJ: the rest mesh",
         {".obj"},
         [](const Asset& asset, const std::string& path, const AssetWriterOptions& options) {
-            if (options.character < 0 || options.character >= static_cast<int>(asset.characters.size()))
-                throw std::invalid_argument(asset.source + ": no character " + std::to_string(options.character));
-            const Character& c = *asset.characters[options.character];
-            writeObj(path, c.mesh.positions, c.mesh.triangles, "marionette: rest mesh of " + c.name);
+            const int i = std::max(options.character, 0);
+            if (i >= static_cast<int>(asset.characters.size()))
+                throw std::invalid_argument(asset.source + ": no character " + std::to_string(i));
+            const CharacterPtr& c = asset.characters[std::size_t(i)];
+            if (!c->hasMesh()) throw std::invalid_argument(asset.source + ": " + c->name + " has no mesh to write");
+            // The rest pose as it looks: the mesh skinned by the rest pose, which is the mesh
+            // itself unless the file's inverse binds were made for another pose.
+            Instance rest(c);
+            writeObj(path, rest.positions(), c->mesh.triangles, "marionette: rest mesh of " + c->name);
         },
     };
 }
