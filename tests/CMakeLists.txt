@@ -1,18 +1,23 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... [ENVIRONMENT VAR=value ...])
+# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... [ENVIRONMENT VAR=value ...]
+#                      [PROPERTIES name value ...])
 # One GoogleTest executable: linked with gtest_main, the shared helpers of tests/support
 # on its include path, the course data's location compiled in, and every TEST registered
-# with CTest on its own.
+# with CTest on its own (with the given test properties, e.g. fixtures).
 function(marionette_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENVIRONMENT;PROPERTIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+  set(properties ${T_PROPERTIES})
   if(T_ENVIRONMENT)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
+    list(APPEND properties ENVIRONMENT "${T_ENVIRONMENT}")
+  endif()
+  if(properties)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()

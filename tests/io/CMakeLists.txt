@@ -1,7 +1,13 @@
 # The interchange formats: glTF in and out, Assimp's formats in, textures, convert.
-# Every glTF the tests export is kept in gltf-exports/ for the validator test, which runs
-# after them (the gltf_exports fixture).
+#
+# Every glTF the tests export is kept in gltf-exports/ and checked by the Khronos glTF
+# Validator afterwards: the exporting tests need the folder emptied first (fixture
+# gltf_exports_clean) and the validator needs them done (fixture gltf_exports).
 set(gltf_exports ${CMAKE_CURRENT_BINARY_DIR}/gltf-exports)
+set(exporter_properties FIXTURES_SETUP gltf_exports FIXTURES_REQUIRED gltf_exports_clean)
+add_test(NAME gltf_exports_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${gltf_exports})
+set_tests_properties(gltf_exports_clean PROPERTIES FIXTURES_SETUP gltf_exports_clean)
+
 find_package(nlohmann_json 3 REQUIRED)
 marionette_add_gtest(io_tests
   SOURCES
@@ -9,8 +15,22 @@ marionette_add_gtest(io_tests
     gltf_reader_test.cpp
     gltf_round_trip_test.cpp
   LIBS marionette_core nlohmann_json::nlohmann_json
-  ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports})
+  ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports}
+  PROPERTIES ${exporter_properties})
 
 # The hand-made files on disk, for the shell tests and the validator.
 add_executable(write_test_gltf write_test_gltf.cpp test_gltf.cpp)
 target_link_libraries(write_test_gltf PRIVATE marionette_core nlohmann_json::nlohmann_json)
+set(io_env WRITE_TEST_GLTF=$<TARGET_FILE:write_test_gltf> MARIONETTE_GLTF_EXPORTS=${gltf_exports})
+
+# convert, info, pose -o, weights -o, --skin and the errors, through the real binary.
+marionette_add_shell_test(interchange_cli ${CMAKE_CURRENT_SOURCE_DIR}/interchange_cli_test.sh ENV ${io_env})
+set_tests_properties(interchange_cli PROPERTIES ${exporter_properties})
+
+# The Khronos glTF Validator on everything exported: 0 errors, 0 warnings. It installs the
+# validator (scripts/install-gltf-validator.sh) into the repository's .cache/npm if needed.
+marionette_add_shell_test(gltf_validator ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh
+  ENV ${io_env} VALIDATOR_DIR=${PROJECT_SOURCE_DIR}/.cache/npm
+      INSTALL_VALIDATOR=${PROJECT_SOURCE_DIR}/scripts/install-gltf-validator.sh
+      VALIDATE_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cjs)
+set_tests_properties(gltf_validator PROPERTIES FIXTURES_REQUIRED gltf_exports)
