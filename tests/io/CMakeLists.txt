@@ -9,12 +9,14 @@ add_test(NAME gltf_exports_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${gltf_expor
 set_tests_properties(gltf_exports_clean PROPERTIES FIXTURES_SETUP gltf_exports_clean)
 
 find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
 marionette_add_gtest(io_tests
   SOURCES
     test_gltf.cpp
     gltf_reader_test.cpp
     gltf_round_trip_test.cpp
-  LIBS marionette_core nlohmann_json::nlohmann_json
+    assimp_test.cpp
+  LIBS marionette_core nlohmann_json::nlohmann_json assimp::assimp
   ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports}
   PROPERTIES ${exporter_properties})
 

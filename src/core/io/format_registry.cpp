@@ -5,6 +5,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "core/io/assimp/assimp_format.hpp"
 #include "core/io/builtin_format.hpp"
 #include "core/io/course/course_format.hpp"
 #include "core/io/gltf/gltf_format.hpp"
@@ -18,6 +19,7 @@ const AssetFormat kFormats[] = {
     builtinFormat(),
     courseFormat(),
     gltfFormat(),
+    assimpFormat(),
 };
 
 const AssetWriter kWriters[] = {

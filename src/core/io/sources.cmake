@@ -23,3 +23,4 @@ target_sources(marionette_core PRIVATE
 pkg_check_modules(CORE_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(marionette_core PRIVATE PkgConfig::CORE_STB)
 include(${CMAKE_CURRENT_LIST_DIR}/gltf/sources.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/assimp/sources.cmake)
