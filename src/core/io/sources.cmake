@@ -15,6 +15,7 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_reader.cpp
   io/obj/obj_writer.cpp
   io/obj/obj_format.cpp
+  io/obj/obj_materials.cpp
   io/image_file.cpp
   io/mapped_file.cpp
   io/rest_binding.cpp

@@ -8,7 +8,7 @@
 #include "core/io/course/attach_reader.hpp"
 #include "core/io/course/course_writer.hpp"
 #include "core/io/course/skel_reader.hpp"
-#include "core/io/obj/obj_reader.hpp"
+#include "core/io/obj/obj_materials.hpp"
 
 namespace marionette {
 
@@ -45,7 +45,10 @@ Asset readCourse(const AssetSpec& spec) {
     c->inverseBinds = inverseBindsFromRest(c->skeleton);
     const auto root = static_cast<std::uint32_t>(c->skeleton.root());
     if (!meshPath.empty()) {
-        c->mesh = readObj(meshPath);
+        ObjWithMaterials obj = readObjWithMaterials(meshPath);
+        c->mesh = std::move(obj.mesh);
+        c->materials = std::move(obj.materials);
+        c->warnings.insert(c->warnings.end(), obj.warnings.begin(), obj.warnings.end());
         const bool haveWeights = !spec.weights.empty() || (!weightsPath.empty() && (!spec.weightsOptional || std::filesystem::exists(weightsPath)));
         if (haveWeights) {
             c->weights = readAttach(weightsPath, c->skeleton.size(), c->mesh.vertexCount());

@@ -8,22 +8,93 @@ namespace marionette {
 
 namespace {
 
-// A face corner's vertex index: the part before the first '/'.
+constexpr std::uint32_t kNoUv = std::numeric_limits<std::uint32_t>::max();
+
+// A face corner's vertex index (before the first '/') and texture index (between the first
+// and second '/'; empty when there is none).
 std::string_view vertexField(std::string_view corner) {
     const std::size_t slash = corner.find('/');
     return slash == std::string_view::npos ? corner : corner.substr(0, slash);
 }
+std::string_view uvField(std::string_view corner) {
+    const std::size_t slash = corner.find('/');
+    if (slash == std::string_view::npos) return {};
+    const std::string_view rest = corner.substr(slash + 1);
+    return rest.substr(0, rest.find('/'));
+}
+
+// One index of a face: 1-based, or negative counting back from the last defined so far.
+// Positive ones may name elements defined later; the caller checks them at the end.
+std::uint32_t resolveIndex(TextScanner& in, std::string_view field, std::int64_t count, const char* what,
+                           std::int64_t& maxIndex, int& maxIndexLine) {
+    const std::int64_t i = in.parseInt(field, what);
+    if (i > 0) {
+        if (i > maxIndex) {
+            maxIndex = i;
+            maxIndexLine = in.lineNumber();
+        }
+        if (i > std::numeric_limits<std::uint32_t>::max() / 2) in.fail(std::string(what) + " " + std::to_string(i) + " out of range");
+        return static_cast<std::uint32_t>(i - 1);
+    }
+    if (i < 0) {
+        const std::int64_t zeroBased = count + i;
+        if (zeroBased < 0)
+            in.fail("relative " + std::string(what) + " " + std::to_string(i) + " reaches before the first (" +
+                    std::to_string(count) + " defined so far)");
+        return static_cast<std::uint32_t>(zeroBased);
+    }
+    in.fail(std::string(what) + " 0 (OBJ indices start at 1)");
+}
+
+// Per-vertex coordinates when the corners of each vertex agree; per corner otherwise.
+void settleUvs(Mesh& mesh, std::vector<Vec2>& pool, std::vector<Triangle>& cornerUvs) {
+    bool missing = false;
+    for (const Triangle& t : cornerUvs)
+        for (std::uint32_t i : t) missing |= i == kNoUv;
+    if (missing) {
+        pool.push_back(Vec2::Zero());
+        for (Triangle& t : cornerUvs)
+            for (std::uint32_t& i : t)
+                if (i == kNoUv) i = static_cast<std::uint32_t>(pool.size() - 1);
+    }
+    std::vector<std::uint32_t> first(mesh.positions.size(), kNoUv);
+    bool agree = true;
+    for (std::size_t t = 0; t < cornerUvs.size() && agree; ++t)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t v = mesh.triangles[t][k], uv = cornerUvs[t][k];
+            if (first[v] == kNoUv) first[v] = uv;
+            else if (first[v] != uv && pool[first[v]] != pool[uv]) agree = false;
+        }
+    if (agree) {
+        mesh.uvs.assign(mesh.positions.size(), Vec2::Zero());
+        for (std::size_t v = 0; v < first.size(); ++v)
+            if (first[v] != kNoUv) mesh.uvs[v] = pool[first[v]];
+    } else {
+        mesh.uvs = std::move(pool);
+        mesh.uvTriangles = std::move(cornerUvs);
+    }
+}
 
 }  // namespace
 
-Mesh parseObj(std::string_view text, const std::string& source) {
+ObjContents parseObjContents(std::string_view text, const std::string& source) {
     TextScanner in(text, source);
-    Mesh mesh;
+    ObjContents out;
+    Mesh& mesh = out.mesh;
     // Positive indices may name vertices defined later in the file; they are checked at the
-    // end, against the line of the largest one.
-    std::int64_t maxIndex = 0;
-    int maxIndexLine = 0;
-    std::vector<std::uint32_t> polygon;
+    // end, against the line of the largest one. The same for texture coordinates.
+    std::int64_t maxIndex = 0, maxUv = 0;
+    int maxIndexLine = 0, maxUvLine = 0;
+    std::vector<std::uint32_t> polygon, polygonUv;
+    std::vector<Vec2> uvPool;
+    std::vector<Triangle> cornerUvs;  // per triangle, once any face has texture coordinates
+    bool anyFaceUv = false;
+    int material = -1;
+    auto closePart = [&] {
+        const auto n = static_cast<std::uint32_t>(mesh.triangles.size());
+        const std::uint32_t start = mesh.parts.empty() ? 0 : mesh.parts.back().firstTriangle + mesh.parts.back().triangleCount;
+        if (n > start) mesh.parts.push_back({material >= 0 ? out.materialNames[std::size_t(material)] : "", start, n - start, material});
+    };
     while (in.nextLine()) {
         const auto& f = in.fields();
         if (f.empty()) continue;
@@ -36,31 +107,43 @@ Mesh parseObj(std::string_view text, const std::string& source) {
         } else if (f[0] == "f") {
             if (f.size() < 4) in.fail("a face needs at least 3 vertices, got " + std::to_string(f.size() - 1));
             polygon.clear();
+            polygonUv.clear();
             for (std::size_t k = 1; k < f.size(); ++k) {
-                const std::string_view field = vertexField(f[k]);
-                const std::int64_t i = in.parseInt(field, "vertex index");
-                const std::int64_t count = static_cast<std::int64_t>(mesh.positions.size());
-                std::int64_t zeroBased;
-                if (i > 0) {
-                    zeroBased = i - 1;
-                    if (i > maxIndex) {
-                        maxIndex = i;
-                        maxIndexLine = in.lineNumber();
-                    }
-                    if (i > std::numeric_limits<std::uint32_t>::max() / 2)
-                        in.fail("vertex index " + std::to_string(i) + " out of range");
-                } else if (i < 0) {
-                    zeroBased = count + i;
-                    if (zeroBased < 0)
-                        in.fail("relative vertex index " + std::to_string(i) + " reaches before the first vertex (" +
-                                std::to_string(count) + " defined so far)");
-                } else {
-                    in.fail("vertex index 0 (OBJ indices start at 1)");
-                }
-                polygon.push_back(static_cast<std::uint32_t>(zeroBased));
+                polygon.push_back(resolveIndex(in, vertexField(f[k]), std::int64_t(mesh.positions.size()), "vertex index",
+                                               maxIndex, maxIndexLine));
+                const std::string_view uv = uvField(f[k]);
+                polygonUv.push_back(uv.empty() ? kNoUv
+                                               : resolveIndex(in, uv, std::int64_t(uvPool.size()), "texture coordinate index",
+                                                              maxUv, maxUvLine));
             }
-            for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+            const bool faceUv = polygonUv[0] != kNoUv;
+            if (faceUv && !anyFaceUv) {
+                anyFaceUv = true;
+                cornerUvs.assign(mesh.triangles.size(), Triangle{kNoUv, kNoUv, kNoUv});
+            }
+            for (std::size_t k = 1; k + 1 < polygon.size(); ++k) {
                 mesh.triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
+                if (anyFaceUv) cornerUvs.push_back({polygonUv[0], polygonUv[k], polygonUv[k + 1]});
+            }
+        } else if (f[0] == "vt") {
+            if (f.size() < 2 || f.size() > 4) in.fail("expected 'vt u [v [w]]', got " + std::to_string(f.size() - 1) + " numbers");
+            uvPool.emplace_back(in.parseFloat(f[1], "u"), f.size() > 2 ? in.parseFloat(f[2], "v") : 0.0f);
+            if (uvPool.size() > std::numeric_limits<std::uint32_t>::max() / 2) in.fail("too many texture coordinates");
+        } else if (f[0] == "usemtl") {
+            const std::string name = f.size() > 1 ? std::string(f[1]) : "";
+            int index = -1;
+            for (std::size_t m = 0; m < out.materialNames.size(); ++m)
+                if (out.materialNames[m] == name) index = int(m);
+            if (index < 0) {
+                index = int(out.materialNames.size());
+                out.materialNames.push_back(name);
+            }
+            if (index != material) {
+                closePart();
+                material = index;
+            }
+        } else if (f[0] == "mtllib") {
+            for (std::size_t k = 1; k < f.size(); ++k) out.libraries.emplace_back(f[k]);
         }
         // Every other record is valid OBJ that skinning has no use for.
     }
@@ -69,8 +152,16 @@ Mesh parseObj(std::string_view text, const std::string& source) {
         throw InputError(source, maxIndexLine,
                          "vertex index " + std::to_string(maxIndex) + " out of range (the file has " +
                              std::to_string(mesh.positions.size()) + " vertices)");
-    return mesh;
+    if (maxUv > static_cast<std::int64_t>(uvPool.size()))
+        throw InputError(source, maxUvLine,
+                         "texture coordinate index " + std::to_string(maxUv) + " out of range (the file has " +
+                             std::to_string(uvPool.size()) + ")");
+    if (!out.materialNames.empty()) closePart();
+    if (anyFaceUv) settleUvs(mesh, uvPool, cornerUvs);
+    return out;
 }
+
+Mesh parseObj(std::string_view text, const std::string& source) { return parseObjContents(text, source).mesh; }
 
 Mesh readObj(const std::string& path) { return parseObj(readTextFile(path), path); }
 
