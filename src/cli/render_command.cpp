@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "core/io/image_file.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -21,7 +22,8 @@ struct RenderArgs {
     std::string output, size = "800x800", camera, target, colors = "plain", joint, method;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
-    bool compare = false, noLegend = false;
+    bool compare = false, noLegend = false, noTextures = false;
+    std::string texture;
     int samples = 4, quality = 92;
 };
 
@@ -71,6 +73,19 @@ Vec3 parseTarget(const std::string& text) {
     return p;
 }
 
+// The character with one material, the image at `path`, on every part (render --texture).
+CharacterPtr withTexture(const Character& c, const std::string& path) {
+    if (!c.mesh.hasUvs())
+        throw CLI::ValidationError("--texture", c.name + " has no texture coordinates (UVs) to put '" + path + "' on");
+    auto out = std::make_shared<Character>(c);
+    Material m;
+    m.name = path;
+    m.baseColorTexture = readImageFile(path);
+    out->materials = {m};
+    out->mesh.parts = {MeshPart{"all", 0, std::uint32_t(c.mesh.triangleCount()), 0}};
+    return out;
+}
+
 void run(const RenderArgs& args) {
     int width = 0, height = 0;
     parseSize(args.size, width, height);
@@ -79,7 +94,8 @@ void run(const RenderArgs& args) {
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
-    const CharacterPtr character = args.model.load();
+    CharacterPtr character = args.model.load();
+    if (!args.texture.empty()) character = withTexture(*character, args.texture);
     printWarnings(*character);
     Scene scene;
     Instance& instance = scene.instances.emplace_back(character);
@@ -95,6 +111,7 @@ void run(const RenderArgs& args) {
     options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
     options.showFloor = !args.noFloor;
+    options.showTextures = !args.noTextures;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
@@ -161,6 +178,9 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
+    cmd->add_flag("--no-textures", args->noTextures, "Draw every mesh in the plain clay color: no materials, no textures");
+    cmd->add_option("--texture", args->texture, "An image (PNG, JPEG, ...) to put on the character instead of its materials "
+                                                "(it needs texture coordinates)");
     addMethodOption(*cmd, args->method);
     cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");

@@ -18,6 +18,7 @@ add_library(marionette_render STATIC
   floor_grid.cpp
   gpu_skinning.cpp
   character_buffers.cpp
+  texture_cache.cpp
   renderer.cpp
 )
 target_link_libraries(marionette_render PUBLIC marionette_core PRIVATE PkgConfig::EPOXY PkgConfig::STB)

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 
 #include "core/rig/mesh.hpp"
+#include "core/rig/uv_seams.hpp"
 
 namespace marionette::render {
 
@@ -22,37 +23,84 @@ unsigned makeTextureBuffer(unsigned buffer, GLenum format) {
     glTexBuffer(GL_TEXTURE_BUFFER, format, buffer);
     return texture;
 }
+
+// The parts as index ranges, and one more for the triangles no part covers.
+std::vector<DrawRange> drawRanges(const Mesh& mesh) {
+    std::vector<DrawRange> out;
+    const auto n = std::uint32_t(mesh.triangles.size());
+    std::vector<char> covered(n, 0);
+    bool gaps = mesh.parts.empty();
+    for (const MeshPart& p : mesh.parts) {
+        const std::uint32_t first = std::min(p.firstTriangle, n), count = std::min(p.triangleCount, n - first);
+        if (count == 0) continue;
+        out.push_back({int(first) * 3, int(count) * 3, p.material});
+        std::fill(covered.begin() + first, covered.begin() + first + count, 1);
+    }
+    for (std::uint32_t t = 0; t < n && !gaps; ++t) gaps = !covered[t];
+    if (gaps && mesh.parts.empty()) out.push_back({0, int(n) * 3, -1});
+    else if (gaps)  // rare: parts with holes between them; draw every uncovered run
+        for (std::uint32_t t = 0; t < n;) {
+            if (covered[t]) {
+                ++t;
+                continue;
+            }
+            std::uint32_t end = t;
+            while (end < n && !covered[end]) ++end;
+            out.push_back({int(t) * 3, int(end - t) * 3, -1});
+            t = end;
+        }
+    return out;
+}
 }  // namespace
 
 CharacterBuffers::CharacterBuffers(const Character& c)
     : vertexCount_(c.mesh.vertexCount()), indexCount_(c.mesh.triangleCount() * 3) {
+    const SplitMesh split = splitAtUvSeams(c.mesh);
+    if (!split.identity())
+        copyOf_.assign(split.vertex.begin() + vertexCount_, split.vertex.end());
+    ranges_ = drawRanges(c.mesh);
+    const std::size_t gpuVertices = std::size_t(vertexCount_) + copyOf_.size();
+
     glGenVertexArrays(1, &vao_);
     glBindVertexArray(vao_);
-    const auto& positions = c.mesh.positions;
     std::vector<Vec3> normals;
-    vertexNormals(positions, c.mesh.triangles, normals);
-    const std::size_t vec3Bytes = positions.size() * sizeof(Vec3);
-    bindPositions_ = makeBuffer(GL_ARRAY_BUFFER, positions.data(), vec3Bytes, GL_STATIC_DRAW);
-    bindNormals_ = makeBuffer(GL_ARRAY_BUFFER, normals.data(), vec3Bytes, GL_STATIC_DRAW);
+    vertexNormals(c.mesh.positions, c.mesh.triangles, normals);
+    const std::size_t vec3Bytes = gpuVertices * sizeof(Vec3);
+    bindPositions_ = makeBuffer(GL_ARRAY_BUFFER, gathered(c.mesh.positions).data(), vec3Bytes, GL_STATIC_DRAW);
+    bindNormals_ = makeBuffer(GL_ARRAY_BUFFER, gathered(normals).data(), vec3Bytes, GL_STATIC_DRAW);
     posedPositions_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STREAM_DRAW);
     posedNormals_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STREAM_DRAW);
     colors_ = makeBuffer(GL_ARRAY_BUFFER, nullptr, vec3Bytes, GL_STATIC_DRAW);
     pointAttribute(colors_, 2);
 
+    // Texture coordinates, with v flipped here once: images are stored top row first, and
+    // Marionette's v points up.
+    std::vector<Vec2> uvs(gpuVertices, Vec2::Zero());
+    if (!split.identity()) {
+        for (std::size_t v = 0; v < uvs.size(); ++v) uvs[v] = split.uvs[v];
+    } else if (c.mesh.uvs.size() == c.mesh.positions.size()) {
+        uvs = c.mesh.uvs;
+    }
+    for (Vec2& uv : uvs) uv.y() = 1.0f - uv.y();
+    uvs_ = makeBuffer(GL_ARRAY_BUFFER, uvs.data(), uvs.size() * sizeof(Vec2), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(4);
+    glVertexAttribPointer(4, 2, GL_FLOAT, GL_FALSE, sizeof(Vec2), nullptr);
+
     // Each vertex's (first entry, count) in the compressed rows.
     const SkinWeights& w = c.weights;
-    std::vector<std::uint32_t> ranges(std::size_t(vertexCount_) * 2, 0);
+    std::vector<std::uint32_t> ranges(gpuVertices * 2, 0);
     if (w.vertexCount() == vertexCount_)
-        for (int v = 0; v < vertexCount_; ++v) {
-            ranges[2 * v] = w.offsets[v];
-            ranges[2 * v + 1] = w.offsets[v + 1] - w.offsets[v];
+        for (std::size_t v = 0; v < gpuVertices; ++v) {
+            const std::size_t row = v < std::size_t(vertexCount_) ? v : copyOf_[v - std::size_t(vertexCount_)];
+            ranges[2 * v] = w.offsets[row];
+            ranges[2 * v + 1] = w.offsets[row + 1] - w.offsets[row];
         }
     influences_ = makeBuffer(GL_ARRAY_BUFFER, ranges.data(), ranges.size() * sizeof(std::uint32_t), GL_STATIC_DRAW);
     glEnableVertexAttribArray(3);
     glVertexAttribIPointer(3, 2, GL_UNSIGNED_INT, 0, nullptr);
 
-    indexBuffer_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, c.mesh.triangles.data(),
-                              c.mesh.triangles.size() * sizeof(Triangle), GL_STATIC_DRAW);
+    const std::vector<Triangle>& triangles = split.identity() ? c.mesh.triangles : split.triangles;
+    indexBuffer_ = makeBuffer(GL_ELEMENT_ARRAY_BUFFER, triangles.data(), triangles.size() * sizeof(Triangle), GL_STATIC_DRAW);
     glBindVertexArray(0);
 
     // A texture buffer may not be empty-sized on every driver: give each at least one entry.
@@ -76,9 +124,17 @@ CharacterBuffers::~CharacterBuffers() {
     const unsigned textures[] = {jointsTexture_, weightsTexture_, jointDataTexture_};
     glDeleteTextures(GLsizei(std::size(textures)), textures);
     const unsigned buffers[] = {indexBuffer_, bindPositions_, bindNormals_, posedPositions_, posedNormals_, colors_,
-                                influences_,  jointsBuffer_,  weightsBuffer_, jointDataBuffer_};
+                                influences_,  uvs_,          jointsBuffer_, weightsBuffer_, jointDataBuffer_};
     glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
     glDeleteVertexArrays(1, &vao_);
+}
+
+const std::vector<Vec3>& CharacterBuffers::gathered(const std::vector<Vec3>& perVertex) const {
+    if (copyOf_.empty()) return perVertex;
+    gatherScratch_.resize(perVertex.size() + copyOf_.size());
+    std::copy(perVertex.begin(), perVertex.end(), gatherScratch_.begin());
+    for (std::size_t k = 0; k < copyOf_.size(); ++k) gatherScratch_[perVertex.size() + k] = perVertex[copyOf_[k]];
+    return gatherScratch_;
 }
 
 void CharacterBuffers::pointAttribute(unsigned buffer, int location) {
@@ -89,14 +145,15 @@ void CharacterBuffers::pointAttribute(unsigned buffer, int location) {
 
 void CharacterBuffers::useSkinnedPositions(const std::vector<Vec3>& positions, const std::vector<Vec3>* normals) {
     glBindVertexArray(vao_);
-    const auto bytes = GLsizeiptr(std::size_t(vertexCount_) * sizeof(Vec3));
+    const std::vector<Vec3>& p = gathered(positions);
+    const auto bytes = GLsizeiptr(p.size() * sizeof(Vec3));
     glBindBuffer(GL_ARRAY_BUFFER, posedPositions_);
     glBufferData(GL_ARRAY_BUFFER, bytes, nullptr, GL_STREAM_DRAW);  // orphan: no wait on the last frame
-    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, positions.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, p.data());
     pointAttribute(posedPositions_, 0);
     if (normals) {
         glBindBuffer(GL_ARRAY_BUFFER, posedNormals_);
-        glBufferData(GL_ARRAY_BUFFER, bytes, normals->data(), GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, bytes, gathered(*normals).data(), GL_STREAM_DRAW);
         pointAttribute(posedNormals_, 1);
     } else {
         glDisableVertexAttribArray(1);  // flat shading makes its normals per face
@@ -120,8 +177,9 @@ void CharacterBuffers::useColors(const ColorModeInfo& mode, const ColorInput& in
         (!mode.dependsOnPose || poseKey == colorPose_))
         return;
     mode.colors(input, colorScratch_);
+    const std::vector<Vec3>& colors = gathered(colorScratch_);
     glBindBuffer(GL_ARRAY_BUFFER, colors_);
-    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(colorScratch_.size() * sizeof(Vec3)), colorScratch_.data());
+    glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(colors.size() * sizeof(Vec3)), colors.data());
     haveColors_ = true;
     colorMode_ = &mode;
     colorJoint_ = input.heatJoint;
@@ -145,9 +203,16 @@ void CharacterBuffers::drawTriangles() const {
     glBindVertexArray(0);
 }
 
+void CharacterBuffers::drawRange(const DrawRange& range) const {
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, range.indexCount, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::uintptr_t(range.firstIndex) * sizeof(std::uint32_t)));
+    glBindVertexArray(0);
+}
+
 void CharacterBuffers::drawPoints() const {
     glBindVertexArray(vao_);
-    glDrawArrays(GL_POINTS, 0, vertexCount_);
+    glDrawArrays(GL_POINTS, 0, vertexCount_);  // the mesh's own vertices: the first ones
     glBindVertexArray(0);
 }
 

@@ -63,6 +63,7 @@ int GlProgram::location(const char* name) {
 void GlProgram::set(const char* name, int value) { glUniform1i(location(name), value); }
 void GlProgram::set(const char* name, float value) { glUniform1f(location(name), value); }
 void GlProgram::set(const char* name, const Vec3& value) { glUniform3fv(location(name), 1, value.data()); }
+void GlProgram::set(const char* name, const Vec4& value) { glUniform4fv(location(name), 1, value.data()); }
 // Eigen is column-major, as GL expects: no transpose.
 void GlProgram::set(const char* name, const Mat3& value) { glUniformMatrix3fv(location(name), 1, GL_FALSE, value.data()); }
 void GlProgram::set(const char* name, const Mat4& value) { glUniformMatrix4fv(location(name), 1, GL_FALSE, value.data()); }

@@ -31,6 +31,7 @@ public:
     void set(const char* name, int value);
     void set(const char* name, float value);
     void set(const char* name, const Vec3& value);
+    void set(const char* name, const Vec4& value);
     void set(const char* name, const Mat3& value);
     void set(const char* name, const Mat4& value);
 

@@ -14,6 +14,7 @@
 #include "render/primitives.hpp"
 #include "render/shaders.hpp"
 #include "render/skeleton_geometry.hpp"
+#include "render/texture_cache.hpp"
 #include "render/weight_colors.hpp"
 
 namespace marionette::render {
@@ -36,6 +37,7 @@ struct Renderer::Impl {
     GpuPrimitive cube{unitCube()};
     GpuPrimitive sphere{unitSphere()};
     FloorGrid floor;
+    TextureCache textures;
     unsigned emptyVao = 0;
 
     // GPU buffers per character, kept while the character lives; the weak pointer tells a
@@ -54,6 +56,8 @@ struct Renderer::Impl {
             p->set("uInfluenceWeights", int(kUnitWeights));
             p->set("uJointData", int(kUnitJointData));
         }
+        mesh.use();
+        mesh.set("uBaseColorTexture", int(kUnitBaseColor));
     }
     ~Impl() {
         glDeleteVertexArrays(1, &emptyVao);
@@ -133,7 +137,24 @@ struct Renderer::Impl {
         mesh.set("uFlat", options.shading == Shading::Flat ? 1 : 0);
         mesh.set("uLightDirection", Vec3(options.lightDirection.normalized()));
         buffers.bindTextures();
-        buffers.drawTriangles();
+        // Part by part: with textures shown and plain colors, each part in its material.
+        const bool materials = options.showTextures && options.colorMode == ColorMode::Plain;
+        for (const DrawRange& range : buffers.ranges()) {
+            const bool own = materials && range.material >= 0 && range.material < int(c.materials.size());
+            mesh.set("uMaterial", own ? 1 : 0);
+            if (own) {
+                const Material& m = c.materials[std::size_t(range.material)];
+                mesh.set("uBaseColor", m.baseColor);
+                const unsigned texture = c.mesh.hasUvs() ? textures.textureFor(m.baseColorTexture) : 0;
+                mesh.set("uTextured", texture ? 1 : 0);
+                if (texture) {
+                    glActiveTexture(GLenum(GL_TEXTURE0 + kUnitBaseColor));
+                    glBindTexture(GL_TEXTURE_2D, texture);
+                    glActiveTexture(GL_TEXTURE0);
+                }
+            }
+            buffers.drawRange(range);
+        }
     }
 
     void drawSolid(const GpuPrimitive& shape, const Mat4& modelView, const Vec3& color) {

@@ -14,6 +14,7 @@ layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in vec3 aColor;
 layout(location = 3) in uvec2 aInfluences;
+layout(location = 4) in vec2 aUv;  // texture coordinates, t = 0 at the image's top row
 
 uniform mat4 uViewProjection;
 uniform mat4 uView;
@@ -27,6 +28,7 @@ out vec3 vWorldPosition;  // the skinned position in the character's space: what
 out vec3 fViewPosition;
 out vec3 fViewNormal;
 out vec3 fColor;
+out vec2 fUv;
 
 void skinLinearBlend(inout vec3 p, inout vec3 n) {
     vec4 r0 = vec4(0.0), r1 = vec4(0.0), r2 = vec4(0.0);
@@ -76,21 +78,29 @@ void main() {
     fViewPosition = (uView * world).xyz;
     fViewNormal = mat3(uView) * (transpose(inverse(mat3(uModel))) * n);
     fColor = aColor;
+    fUv = aUv;
     gl_Position = uViewProjection * world;
 }
 )";
 
 // A key light, a dim fill from the other side, a sky/ground ambient and a little specular,
 // in camera space, computed in linear light and encoded back to sRGB. Surfaces are lit from
-// whichever side faces the eye, so meshes with mixed winding still look right.
+// whichever side faces the eye, so meshes with mixed winding still look right. The surface
+// color is the vertex color (sRGB), or with uMaterial a material's: its linear base color
+// factor times its base color texture (sRGB storage, so sampled as linear).
 const char* const kLitFragment = R"(#version 330 core
 in vec3 fViewPosition;
 in vec3 fViewNormal;
 in vec3 fColor;
+in vec2 fUv;
 out vec4 outColor;
 
 uniform vec3 uLightDirection;  // towards the key light, camera space, unit length
 uniform int uFlat;             // 1: ignore fViewNormal, use the face's own normal
+uniform int uMaterial;         // 0: fColor; 1: uBaseColor (times the texture with uTextured)
+uniform vec4 uBaseColor;
+uniform int uTextured;
+uniform sampler2D uBaseColorTexture;
 
 void main() {
     vec3 v = normalize(-fViewPosition);
@@ -102,6 +112,10 @@ void main() {
     if (dot(n, v) < 0.0) n = -n;
     vec3 fillDirection = normalize(vec3(-uLightDirection.x, 0.2, 0.5));
     vec3 albedo = pow(fColor, vec3(2.2));
+    if (uMaterial != 0) {
+        albedo = uBaseColor.rgb;
+        if (uTextured != 0) albedo *= texture(uBaseColorTexture, fUv).rgb;
+    }
     float key = max(dot(n, uLightDirection), 0.0);
     float fill = max(dot(n, fillDirection), 0.0);
     vec3 ambient = mix(vec3(0.10, 0.09, 0.08), vec3(0.16, 0.18, 0.22), 0.5 + 0.5 * n.y);
@@ -123,9 +137,11 @@ uniform vec3 uColor;
 out vec3 fViewPosition;
 out vec3 fViewNormal;
 out vec3 fColor;
+out vec2 fUv;
 
 void main() {
     vec4 viewPosition = uModelView * vec4(aPosition, 1.0);
+    fUv = vec2(0.0);
     fViewPosition = viewPosition.xyz;
     fViewNormal = uNormalMatrix * aNormal;
     fColor = uColor;

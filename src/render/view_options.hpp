@@ -35,6 +35,9 @@ struct ViewOptions {
     Shading shading = Shading::Flat;
 
     ColorMode colorMode = ColorMode::Plain;
+    // In the plain color mode, the parts' materials (base color factor and texture) instead
+    // of meshColor; false shows every mesh in meshColor (the viewer's `t`, render --no-textures).
+    bool showTextures = true;
     // WeightHeat's joint; -1: the first selected joint of each instance (or joint 0).
     int heatJoint = -1;
 

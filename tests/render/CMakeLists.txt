@@ -13,6 +13,7 @@ marionette_add_gtest(render_tests
     weight_colors_test.cpp
     image_test.cpp
     offscreen_render_test.cpp
+    texture_render_test.cpp
   LIBS marionette_render
   ENVIRONMENT ${render_env})
 

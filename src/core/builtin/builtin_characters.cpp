@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "core/builtin/builtin_texture.hpp"
+
 namespace marionette {
 
 std::vector<std::string> builtinCharacterNames() { return {"humanoid", "dog", "lamp"}; }
@@ -19,6 +21,11 @@ CharacterPtr makeBuiltinCharacter(const std::string& name) {
     else if (name == "dog") c = makeQuadruped();
     else if (name == "lamp") c = makeDeskLamp();
     else throw std::invalid_argument("no built-in character named '" + name + "'");
+    // The tubes' UVs carry the built-ins' own texture: one part, one material.
+    if (c.mesh.hasUvs()) {
+        c.materials = {builtinMaterial(name)};
+        c.mesh.parts = {MeshPart{name, 0, static_cast<std::uint32_t>(c.mesh.triangleCount()), 0}};
+    }
     const std::string source = "built-in " + name;
     c.sources = {source, source, source};
     return std::make_shared<Character>(std::move(c));

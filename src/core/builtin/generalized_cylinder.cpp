@@ -123,15 +123,33 @@ void CharacterBuilder::addTube(const TubeSpec& spec) {
     const std::uint32_t endPole = static_cast<std::uint32_t>(mesh_.positions.size() - 1);
     auto ring = [&](int r, int k) { return base + 1 + static_cast<std::uint32_t>((r - 1) * sides + (k % sides)); };
 
-    for (int k = 0; k < sides; ++k) mesh_.triangles.push_back({base, ring(1, k + 1), ring(1, k)});
+    // Texture coordinates per corner: u around the tube (0 to 1, the seam where k wraps, so
+    // the last column has u = 1 on its far side), v along it (s); a pole's corners sit in
+    // the middle of their column.
+    const auto uvBase = static_cast<std::uint32_t>(mesh_.uvs.size());
+    for (int r = 1; r < rings; ++r)
+        for (int k = 0; k <= sides; ++k) mesh_.uvs.emplace_back(float(k) / sides, float(r) / rings);
+    for (int k = 0; k < sides; ++k) mesh_.uvs.emplace_back((k + 0.5f) / sides, 0.0f);
+    for (int k = 0; k < sides; ++k) mesh_.uvs.emplace_back((k + 0.5f) / sides, 1.0f);
+    auto uvRing = [&](int r, int k) { return uvBase + static_cast<std::uint32_t>((r - 1) * (sides + 1) + k); };
+    auto uvPole = [&](bool end, int k) {
+        return uvBase + static_cast<std::uint32_t>((rings - 1) * (sides + 1) + (end ? sides : 0) + k);
+    };
+    auto add = [&](Triangle t, Triangle uv) {
+        mesh_.triangles.push_back(t);
+        mesh_.uvTriangles.push_back(uv);
+    };
+
+    for (int k = 0; k < sides; ++k) add({base, ring(1, k + 1), ring(1, k)}, {uvPole(false, k), uvRing(1, k + 1), uvRing(1, k)});
     for (int r = 1; r + 1 < rings; ++r) {
         for (int k = 0; k < sides; ++k) {
             const auto a = ring(r, k), c = ring(r, k + 1), b = ring(r + 1, k), d = ring(r + 1, k + 1);
-            mesh_.triangles.push_back({a, c, b});
-            mesh_.triangles.push_back({c, d, b});
+            add({a, c, b}, {uvRing(r, k), uvRing(r, k + 1), uvRing(r + 1, k)});
+            add({c, d, b}, {uvRing(r, k + 1), uvRing(r + 1, k + 1), uvRing(r + 1, k)});
         }
     }
-    for (int k = 0; k < sides; ++k) mesh_.triangles.push_back({ring(rings - 1, k), ring(rings - 1, k + 1), endPole});
+    for (int k = 0; k < sides; ++k)
+        add({ring(rings - 1, k), ring(rings - 1, k + 1), endPole}, {uvRing(rings - 1, k), uvRing(rings - 1, k + 1), uvPole(true, k)});
 }
 
 }  // namespace marionette

@@ -40,7 +40,8 @@ struct TubeSpec {
     Vec3 sideHint = Vec3::UnitX();
 };
 
-// Accumulates tubes into one mesh and its weight rows.
+// Accumulates tubes into one mesh and its weight rows. Each tube's texture coordinates run
+// around it (u) and along it (v), per corner (Mesh::uvTriangles), with a seam along u = 0.
 class CharacterBuilder {
 public:
     explicit CharacterBuilder(const Skeleton& skeleton) : skeleton_(skeleton) {}

@@ -8,4 +8,5 @@ target_sources(marionette_core PRIVATE
   builtin/automatic_skin.cpp
   builtin/quadruped.cpp
   builtin/desk_lamp.cpp
+  builtin/builtin_texture.cpp
 )
