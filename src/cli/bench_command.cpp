@@ -35,7 +35,7 @@ struct SkinArgs {
 };
 
 struct LoadArgs {
-    std::string model;
+    std::vector<std::string> models;
     int repeat = 30;
     bool json = false;
 };
@@ -133,21 +133,35 @@ void runSkin(const SkinArgs& a) {
 }
 
 void runLoad(const LoadArgs& a) {
-    const AssetSpec src = AssetSpec::fromArgument(a.model);
-    CharacterPtr c = loadCharacter(src);  // also the warm-up: the files are in the page cache afterwards
-    std::vector<double> runs;
-    for (int i = 0; i < a.repeat; ++i) {
-        const auto t0 = std::chrono::steady_clock::now();
-        c = loadCharacter(src);
-        runs.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    // Several models are timed in turns (one load of each per round), so that they share
+    // whatever the machine is doing; the first is the baseline of the ratios.
+    std::vector<AssetSpec> specs;
+    std::vector<CharacterPtr> loaded;
+    for (const std::string& m : a.models) {
+        specs.push_back(AssetSpec::fromArgument(m));
+        loaded.push_back(loadCharacter(specs.back()));  // also the warm-up: the files are in the page cache afterwards
     }
-    std::sort(runs.begin(), runs.end());
-    std::printf("bench load: %s (%d joints, %d vertices, %d triangles): %.3f ms median, %.3f best, %d runs\n",
-                src.describe().c_str(), c->skeleton.size(), c->mesh.vertexCount(), c->mesh.triangleCount(),
-                runs[runs.size() / 2], runs.front(), a.repeat);
+    std::vector<std::vector<double>> runs(specs.size());
+    for (int i = 0; i < a.repeat; ++i)
+        for (std::size_t k = 0; k < specs.size(); ++k) {
+            const auto t0 = std::chrono::steady_clock::now();
+            loaded[k] = loadCharacter(specs[k]);
+            runs[k].push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        }
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+        auto& r = runs[k];
+        std::sort(r.begin(), r.end());
+        const CharacterPtr& c = loaded[k];
+        std::printf("bench load: %s (%d joints, %d vertices, %d triangles): %.3f ms median, %.3f best, %d runs",
+                    specs[k].describe().c_str(), c->skeleton.size(), c->mesh.vertexCount(), c->mesh.triangleCount(),
+                    r[r.size() / 2], r.front(), a.repeat);
+        if (k > 0) std::printf(", %.3fx the first's time", r[r.size() / 2] / runs[0][runs[0].size() / 2]);
+        std::printf("\n");
+    }
     if (a.json)
-        std::printf("{\"model\":\"%s\",\"ms\":%.4f,\"best_ms\":%.4f,\"runs\":%d}\n", c->name.c_str(), runs[runs.size() / 2],
-                    runs.front(), a.repeat);
+        for (std::size_t k = 0; k < specs.size(); ++k)
+            std::printf("{\"model\":\"%s\",\"ms\":%.4f,\"best_ms\":%.4f,\"runs\":%d}\n", loaded[k]->name.c_str(),
+                        runs[k][runs[k].size() / 2], runs[k].front(), a.repeat);
 }
 
 }  // namespace
@@ -172,9 +186,10 @@ void addBenchCommand(CLI::App& app) {
     skinCmd->add_flag("--json", s->json, "End with one JSON line");
     skinCmd->final_callback([s] { runSkin(*s); });
 
-    auto* loadCmd = bench->add_subcommand("load", "Time loading a character (.skel + .obj + .attach)");
+    auto* loadCmd = bench->add_subcommand("load", "Time loading characters (any format; several are timed in turns)");
     auto l = std::make_shared<LoadArgs>();
-    loadCmd->add_option("MODEL", l->model, "Character: a prefix P (P.skel, P.obj, P.attach) or a built-in name")->required();
+    loadCmd->add_option("MODEL", l->models, "Characters: course prefixes, .glb/.gltf/.fbx/... files or built-in names; "
+                                            "the first is the baseline")->required();
     loadCmd->add_option("--repeat", l->repeat, "Timed loads")->check(CLI::Range(1, 100000))->capture_default_str();
     loadCmd->add_flag("--json", l->json, "End with one JSON line");
     loadCmd->final_callback([l] { runLoad(*l); });
