@@ -2,9 +2,10 @@
 //
 // A channel whose keys all interpolate one way that glTF has is written exactly: Step as
 // STEP, Linear as LINEAR (rotations: slerp, as glTF's), Cubic as CUBICSPLINE with its
-// tangents. Spline keys (and channels that mix kinds) have no glTF equivalent; they are
-// sampled by the animation engine's own sampling job and written as LINEAR keys close
-// enough together to keep the curve (see docs/formats.md for the spacing).
+// tangents. Spline keys (Catmull-Rom, the .keys default) and channels that mix kinds have
+// no glTF equivalent: they are refused with that reason (the writer throws). Sampling them
+// into LINEAR keys needs the animation engine's sampling job (core/anim/sampling_job on
+// main), which this branch does not have yet.
 #pragma once
 
 #include <vector>
