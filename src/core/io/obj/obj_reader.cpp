@@ -38,9 +38,12 @@ std::uint32_t resolveIndex(TextScanner& in, std::string_view field, std::int64_t
     }
     if (i < 0) {
         const std::int64_t zeroBased = count + i;
-        if (zeroBased < 0)
-            in.fail("relative " + std::string(what) + " " + std::to_string(i) + " reaches before the first (" +
-                    std::to_string(count) + " defined so far)");
+        if (zeroBased < 0) {
+            std::string element(what);  // "vertex index" -> "vertex"
+            element.erase(element.rfind(" index"));
+            in.fail("relative " + std::string(what) + " " + std::to_string(i) + " reaches before the first " + element +
+                    " (" + std::to_string(count) + " defined so far)");
+        }
         return static_cast<std::uint32_t>(zeroBased);
     }
     in.fail(std::string(what) + " 0 (OBJ indices start at 1)");
