@@ -37,3 +37,10 @@ marionette_add_shell_test(gltf_validator ${CMAKE_CURRENT_SOURCE_DIR}/gltf_valida
       INSTALL_VALIDATOR=${PROJECT_SOURCE_DIR}/scripts/install-gltf-validator.sh
       VALIDATE_SCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.cjs)
 set_tests_properties(gltf_validator PROPERTIES FIXTURES_REQUIRED gltf_exports)
+
+# Textures through `render`: --texture IMG, --no-textures, a glb's own texture (real pixels).
+set(texture_env "")
+if(MARIONETTE_SANITIZE)
+  set(texture_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # Mesa's llvmpipe, as in tests/render
+endif()
+marionette_add_shell_test(texture_cli ${CMAKE_CURRENT_SOURCE_DIR}/texture_cli_test.sh ENV ${texture_env})
