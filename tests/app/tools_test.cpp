@@ -112,6 +112,15 @@ TEST_F(ToolsTest, XShowsTheSkeletonOverTheMesh) {
     EXPECT_TRUE(view_.showMesh && !view_.showSkeleton);
 }
 
+TEST_F(ToolsTest, TTurnsTexturesOffAndOn) {
+    ASSERT_TRUE(view_.showTextures);
+    press("t");
+    EXPECT_FALSE(view_.showTextures);
+    EXPECT_FALSE(doc_.history().canUndo()) << "a view option is not an edit";
+    press("t");
+    EXPECT_TRUE(view_.showTextures);
+}
+
 TEST_F(ToolsTest, ResetIsOneUndoableEdit) {
     Pose bent = doc_.instance(0).pose();
     setJointEuler(doc_.instance(0).character().skeleton, bent, 3, Vec3(0.4f, 0, 0));
