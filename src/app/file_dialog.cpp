@@ -5,12 +5,22 @@
 
 #include <filesystem>
 
+#include "core/io/format_registry.hpp"
+
 namespace marionette::app {
 
 namespace fs = std::filesystem;
 
 namespace {
-const std::vector<std::string> kModelExtensions = {".skel"};
+// Every extension a reader in the format registry claims (.skel, .obj, .glb, .fbx, .dae, ...).
+const std::vector<std::string>& modelExtensions() {
+    static const std::vector<std::string> all = [] {
+        std::vector<std::string> out;
+        for (const AssetFormat& f : assetFormats()) out.insert(out.end(), f.extensions.begin(), f.extensions.end());
+        return out;
+    }();
+    return all;
+}
 const std::vector<std::string> kPoseExtensions = {".pose", ".txt"};
 const std::vector<std::string> kImageExtensions = {".png", ".jpg", ".jpeg"};
 }  // namespace
@@ -45,7 +55,7 @@ const char* FileDialog::title() const {
 
 const std::vector<std::string>& FileDialog::extensions() const {
     switch (purpose_) {
-        case FileDialogPurpose::OpenModel: return kModelExtensions;
+        case FileDialogPurpose::OpenModel: return modelExtensions();
         case FileDialogPurpose::SaveBitmap: return kImageExtensions;
         default: return kPoseExtensions;
     }
@@ -74,7 +84,7 @@ std::optional<std::string> FileDialog::draw() {
         return std::nullopt;
     }
     if (purpose_ == FileDialogPurpose::OpenModel)
-        ImGui::TextWrapped("A .skel file or a prefix P (reads P.skel, P.obj, P.attach), or a built-in name.");
+        ImGui::TextWrapped("A .skel file or a prefix P (reads P.skel, P.obj, P.attach), a glTF, FBX or Collada file (.glb, .gltf, .fbx, .dae, ...), or a built-in name.");
     else if (purpose_ == FileDialogPurpose::SaveBitmap)
         ImGui::TextWrapped("The 3D view as PNG or JPEG, chosen by the extension (.png, .jpg).");
     ImGui::TextDisabled("%s", listing_.directory.c_str());
