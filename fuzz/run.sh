@@ -31,7 +31,7 @@ for r in "${readers[@]}"; do
   mkdir -p "$corpus" "$artifacts" "$(dirname "$log")"
   seeds=("$here/corpus/$r")
   [ -d "$root/tests/fuzz/regressions/$r" ] && seeds+=("$root/tests/fuzz/regressions/$r")
-  [ -d "$course" ] && [ "$r" != character ] && seeds+=("$course")  # files of one format each
+  [ -d "$course" ] && [ "$r" != character ] && [ "$r" != gltf ] && seeds+=("$course")  # files of one format each
   dict=()
   [ -f "$here/$r.dict" ] && dict=(-dict="$here/$r.dict")
   echo "fuzz: $r for ${seconds}s (log $log)"

@@ -15,6 +15,7 @@ const Subcommand kSubcommands[] = {
 #endif
     {"weights", addWeightsCommand},
     {"check", addCheckCommand},
+    {"convert", addConvertCommand},
     {"bench", addBenchCommand},
     {"metrics", addMetricsCommand},
     {"sweep", addSweepCommand},

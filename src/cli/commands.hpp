@@ -27,6 +27,7 @@ void addCheckCommand(CLI::App& app);
 void addMetricsCommand(CLI::App& app);  // artifact metrics per method (metrics_command.cpp)
 void addSweepCommand(CLI::App& app);    // range-of-motion sweep plots (sweep_command.cpp)
 void addMeshIkCommand(CLI::App& app);  // mesh-based IK (meshik_command.cpp)
+void addConvertCommand(CLI::App& app);  // `convert IN OUT` (convert_command.cpp)
 #ifdef MARIONETTE_HAVE_RENDER
 void addRenderCommand(CLI::App& app);  // a picture, offscreen (render_command.cpp)
 #endif

@@ -77,7 +77,8 @@ std::string number(double v) {
 std::string point(const Vec3& p) { return "[" + number(p.x()) + "," + number(p.y()) + "," + number(p.z()) + "]"; }
 
 void run(const IkArgs& args) {
-    const CharacterPtr c = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    const CharacterPtr c = pickCharacter(asset, args.model.spec());
     printWarnings(*c);
     const Skeleton& s = c->skeleton;
     if (args.effectors.size() != args.targets.size())
@@ -126,7 +127,7 @@ void run(const IkArgs& args) {
     else if (!args.noLimits) limits = builtinLimits(*c);
     if (limits) problem.limits = &*limits;
 
-    Pose pose = args.pose.resolve(*c);
+    Pose pose = args.pose.resolve(asset, c);
     AffineList world;
     forwardKinematics(s, pose, world);
     const AffineList start = world;

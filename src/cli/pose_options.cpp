@@ -50,7 +50,7 @@ void PoseOptions::add(CLI::App& cmd) {
                              "Motion: a .keys, BVH, glTF or other file with clips, played at --time (a clip made for "
                              "another skeleton is retargeted onto MODEL by joint names)");
     auto* c = cmd.add_option("--clip", clip, "Which clip of --anim's file (or of MODEL's own), by name or index (default: the first)");
-    timeOption_ = cmd.add_option("--time,-t", time, "Clip time in seconds (BVH frame k is at k * Frame Time)")
+    timeOption_ = cmd.add_option("--time", time, "Clip time in seconds (BVH frame k is at k * Frame Time)")
                       ->check(CLI::Validator([](std::string& v) {
                           try {
                               return std::isfinite(std::stod(v)) ? std::string() : "--time must be a finite number of seconds";

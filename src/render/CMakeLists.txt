@@ -19,6 +19,7 @@ add_library(marionette_render STATIC
   floor_grid.cpp
   gpu_skinning.cpp
   character_buffers.cpp
+  texture_cache.cpp
   renderer.cpp
   pick_ray.cpp
 )

@@ -9,4 +9,5 @@ target_sources(marionette_core PRIVATE
   builtin/quadruped.cpp
   builtin/desk_lamp.cpp
   builtin/builtin_limits.cpp
+  builtin/builtin_texture.cpp
 )

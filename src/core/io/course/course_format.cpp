@@ -1,12 +1,14 @@
 #include "core/io/course/course_format.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
 #include "core/error.hpp"
 #include "core/io/course/attach_reader.hpp"
+#include "core/io/course/course_writer.hpp"
 #include "core/io/course/skel_reader.hpp"
-#include "core/io/obj/obj_reader.hpp"
+#include "core/io/obj/obj_materials.hpp"
 
 namespace marionette {
 
@@ -43,7 +45,10 @@ Asset readCourse(const AssetSpec& spec) {
     c->inverseBinds = inverseBindsFromRest(c->skeleton);
     const auto root = static_cast<std::uint32_t>(c->skeleton.root());
     if (!meshPath.empty()) {
-        c->mesh = readObj(meshPath);
+        ObjWithMaterials obj = readObjWithMaterials(meshPath);
+        c->mesh = std::move(obj.mesh);
+        c->materials = std::move(obj.materials);
+        c->warnings.insert(c->warnings.end(), obj.warnings.begin(), obj.warnings.end());
         const bool haveWeights = !spec.weights.empty() || (!weightsPath.empty() && (!spec.weightsOptional || std::filesystem::exists(weightsPath)));
         if (haveWeights) {
             c->weights = readAttach(weightsPath, c->skeleton.size(), c->mesh.vertexCount());
@@ -84,6 +89,22 @@ AssetFormat courseFormat() {
             return !spec.model.empty() && std::filesystem::exists(prefixOf(spec.model) + ".skel");
         },
         readCourse,
+    };
+}
+
+AssetWriter courseWriter() {
+    return {
+        "course",
+        "course files: a prefix P for P.skel, P.obj and P.attach (rest rotations baked into translations, or refused)",
+        {},
+        [](const Asset& asset, const std::string& prefix, const AssetWriterOptions& options) {
+            const int i = std::max(options.character, 0);
+            if (i >= static_cast<int>(asset.characters.size()))
+                throw std::invalid_argument(asset.source + ": no character " + std::to_string(i));
+            std::vector<std::string> notes;
+            writeCourseFiles(*asset.characters[std::size_t(i)], prefix, notes);
+            if (options.notes) options.notes->insert(options.notes->end(), notes.begin(), notes.end());
+        },
     };
 }
 
