@@ -47,6 +47,8 @@ struct Renderer::Impl {
         std::unique_ptr<CharacterBuffers> buffers;
     };
     std::map<const Character*, Entry> cache;
+    std::vector<char> drawnJoint_;  // drawSkeleton's scratch: which joints it draws
+    std::vector<int> anchor_;       // and each joint's nearest drawn ancestor
 
     Impl() {
         glGenVertexArrays(1, &emptyVao);
@@ -185,26 +187,46 @@ struct Renderer::Impl {
         const Mat4 placedView = view * instance.worldMatrix().matrix();
         const AffineList& world = instance.jointWorld();
         const Pose& pose = instance.pose();
-        for (int j = 0; j < skeleton.size(); ++j) {
+        // A long chain of joints much closer together than a sphere's radius (a 200,000-joint
+        // chain, a densely sampled curve) would cost a sphere and a box per joint, each
+        // almost all inside its neighbours: 400,000 draws, minutes a frame under llvmpipe.
+        // Such a joint is left out (never an end, a branch, a selected joint, or one at its
+        // parent's very place), and one box spans from the last joint drawn to the next.
+        const int n = skeleton.size();
+        drawnJoint_.assign(std::size_t(n), 1);
+        anchor_.assign(std::size_t(n), -1);  // the nearest drawn ancestor
+        for (int j : skeleton.topologicalOrder()) {
+            const int p = skeleton.joint(j).parent;
+            if (p < 0) continue;
+            const int a = drawnJoint_[std::size_t(p)] ? p : anchor_[std::size_t(p)];
+            anchor_[std::size_t(j)] = a;
+            const float gap = (world[j].translation() - world[a].translation()).norm();
+            const bool hidden = gap > 1e-7f && gap < 0.5f * sizes.jointRadius;
+            drawnJoint_[std::size_t(j)] = !(hidden && skeleton.children(j).size() == 1 && !options.isSelected(index, j) &&
+                                             j != heatJoint);
+        }
+        const auto color = [&](int j, const Vec3& plain) {
+            if (options.isSelected(index, j) || j == heatJoint) return kSelectedColor;
+            // A bone turns with its parent joint j, as do the vertices j weighs: in the hue
+            // modes it wears j's hue, so the mesh's legend reads on it too.
+            return hueJoints ? jointColor(j, n) : plain;
+        };
+        for (int j = 0; j < n; ++j) {
+            if (!drawnJoint_[std::size_t(j)]) continue;
             const Mat4 joint = placedView * world[j].matrix();
-            const bool selected = options.isSelected(index, j) || j == heatJoint;
-            Vec3 jointColorHere = hueJoints ? jointColor(j, skeleton.size()) : kJointColor;
-            if (selected) jointColorHere = kSelectedColor;
-            drawSolid(sphere, joint * Affine(Eigen::Scaling(sizes.jointRadius)).matrix(), jointColorHere);
-            for (int child : skeleton.children(j)) {
-                const Vec3 offset = pose[child].translation;
-                if (offset.norm() <= 1e-7f) continue;  // a zero-length bone has no direction
-                // A bone turns with its parent joint j, as do the vertices j weighs: in
-                // the hue modes it wears j's hue, so the mesh's legend reads on it too.
-                const Vec3 boneColor = hueJoints ? jointColor(j, skeleton.size()) : kBoneColor;
-                drawSolid(cube, joint * boneBoxTransform(offset, sizes.boneHalfWidth).matrix(),
-                          selected ? kSelectedColor : boneColor);
-            }
+            drawSolid(sphere, joint * Affine(Eigen::Scaling(sizes.jointRadius)).matrix(), color(j, kJointColor));
+            const int a = anchor_[std::size_t(j)];
+            if (a < 0) continue;
+            // The bone from the drawn ancestor: j's own when that is its parent, else one box
+            // over the joints left out between them.
+            const int p = skeleton.joint(j).parent;
+            const Vec3 offset = a == p ? pose[j].translation : Vec3(world[a].inverse() * world[j].translation());
+            if (offset.norm() <= 1e-7f) continue;  // a zero-length bone has no direction
+            drawSolid(cube, placedView * world[a].matrix() * boneBoxTransform(offset, sizes.boneHalfWidth).matrix(),
+                      color(a, kBoneColor));
         }
     }
 
-    // The world axes from the origin: X red, Y green, Z blue, as thin bars (core-profile
-    // lines are one pixel wide) with a sphere at the origin.
     void drawAxes(float length, float thickness, const Mat4& view, const Mat4& projection, const ViewOptions& options) {
         solid.use();
         solid.set("uProjection", projection);

@@ -166,7 +166,8 @@ got=$(items method: | paste -sd, -)
 last=${want##*,}
 click "method:$last"
 wait_for "^state skinning $last\$" && ok || bad "choosing $last in the Skinning menu did not switch to it"
-wait_for "^state pane0 $("$M" pose --help >/dev/null; echo "$last" | tr a-z A-Z)" && ok ||
+# The corner shows the method's short label: its id in any case (LBS, DQS, CoR, Mush).
+wait_for "^state pane0 $(echo "$last" | sed 's/[a-z]/[\U&\E&]/g')" && ok ||
   bad "the 3D view's corner does not say the method: $(state pane0)"
 press d
 wait_for "^state skinning ${want%%,*}\$" && ok || bad "d did not come round to the first method"

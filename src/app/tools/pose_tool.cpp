@@ -78,7 +78,6 @@ enum class DragKind { None, Pending, Rotate, MoveRoot, Ik, Orbit };
 class PoseTool final : public Tool {
 public:
     const char* name() const override { return "Pose"; }
-    bool startsExpanded() const override { return true; }
     std::span<const KeyBinding> keys() const override { return kKeys; }
 
     void onKey(ToolContext& ctx, int action) override {
