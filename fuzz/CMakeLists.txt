@@ -6,11 +6,11 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "MARIONETTE_FUZZ needs clang: configure with CXX=clang++ (or run make fuzz)")
 endif()
 
-foreach(reader skel obj attach pose character)
+foreach(reader skel obj attach pose character scene)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
   target_link_libraries(fuzz_${reader} PRIVATE marionette_core)
   target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
 endforeach()
 # `cmake --build BUILD --target fuzzers` builds only these (make fuzz does).
-add_custom_target(fuzzers DEPENDS fuzz_skel fuzz_obj fuzz_attach fuzz_pose fuzz_character)
+add_custom_target(fuzzers DEPENDS fuzz_skel fuzz_obj fuzz_attach fuzz_pose fuzz_character fuzz_scene)

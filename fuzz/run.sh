@@ -19,7 +19,7 @@ build=${1:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 seconds=${2:?usage: fuzz/run.sh BUILD_DIR SECONDS [READER...]}
 shift 2
 readers=("$@")
-[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose character)
+[ ${#readers[@]} -gt 0 ] || readers=(skel obj attach pose character scene)
 course=${MARIONETTE_COURSE_DATA:-$root/../shared/data/course}
 max_len=${FUZZ_MAX_LEN:-8192}
 
@@ -31,7 +31,7 @@ for r in "${readers[@]}"; do
   mkdir -p "$corpus" "$artifacts" "$(dirname "$log")"
   seeds=("$here/corpus/$r")
   [ -d "$root/tests/fuzz/regressions/$r" ] && seeds+=("$root/tests/fuzz/regressions/$r")
-  [ -d "$course" ] && [ "$r" != character ] && seeds+=("$course")  # files of one format each
+  [ -d "$course" ] && [ "$r" != character ] && [ "$r" != scene ] && seeds+=("$course")  # files of one format each
   dict=()
   [ -f "$here/$r.dict" ] && dict=(-dict="$here/$r.dict")
   echo "fuzz: $r for ${seconds}s (log $log)"

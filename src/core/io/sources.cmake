@@ -15,3 +15,14 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_writer.cpp
   io/obj/obj_format.cpp
 )
+
+# Scene files (.scene, JSON): several placed characters, camera, light, floor. The cache
+# loads each model once for every instance that names it.
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(marionette_core PRIVATE
+  io/asset_cache.cpp
+  io/scene/scene_file_reader.cpp
+  io/scene/scene_file_writer.cpp
+  io/scene/scene_loader.cpp
+)
+target_link_libraries(marionette_core PRIVATE nlohmann_json::nlohmann_json)

@@ -9,12 +9,14 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/anim/clip.hpp"
 #include "core/pose/pose.hpp"
 #include "core/rig/character.hpp"
+#include "core/scene/instance_source.hpp"
 #include "core/scene/placement.hpp"
 #include "core/skinning/skinning_method.hpp"
 
@@ -40,6 +42,12 @@ public:
     const SkinningMethod* method = &defaultSkinningMethod();
     bool visible = true;
     InstanceAnimation animation;
+    // Its look over the character's materials: a base color (linear 0..1 each; none: the
+    // material's) and an image for the texture (empty: the material's).
+    std::optional<Vec3> color;
+    std::string texture;
+    // Where it came from (model, pose and clip files): what saving a scene writes back.
+    InstanceSource source;
 
     const Pose& pose() const { return pose_; }
     // The pose must have one transform per joint (asserted).

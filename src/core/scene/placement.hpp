@@ -14,6 +14,7 @@ struct Placement {
     // Translate(position) * R * Scale(scale): character space to world space.
     Affine matrix() const;
     bool isIdentity() const;
+    friend bool operator==(const Placement&, const Placement&) = default;
 };
 
 }  // namespace marionette

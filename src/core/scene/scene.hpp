@@ -1,10 +1,12 @@
-// A scene: instances of characters, each with its own pose and placement, and the
-// selection's currency, a (instance, joint) pair.
+// A scene: instances of characters, each with its own pose and placement, the settings
+// they are shown with (camera, light, floor), and the selection's currency, a (instance,
+// joint) pair.
 #pragma once
 
 #include <vector>
 
 #include "core/scene/instance.hpp"
+#include "core/scene/scene_settings.hpp"
 
 namespace marionette {
 
@@ -18,6 +20,7 @@ struct JointRef {
 
 struct Scene {
     std::vector<Instance> instances;  // addressed by index: a selection holds indices, never pointers
+    SceneSettings settings;           // camera, key light, floor, shadows, reflection
 
     bool empty() const { return instances.empty(); }
     int size() const { return static_cast<int>(instances.size()); }

@@ -1,7 +1,8 @@
-# core/scene: instances of characters: placement, scene, bounds.
+# core/scene: instances of characters: placement, scene, bounds, layout.
 # Paths are relative to src/core. A new file here: one line.
 target_sources(marionette_core PRIVATE
   scene/placement.cpp
   scene/instance.cpp
   scene/scene_bounds.cpp
+  scene/scene_layout.cpp
 )
