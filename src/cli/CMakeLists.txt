@@ -2,6 +2,7 @@
 add_library(marionette_cli_commands STATIC
   commands.cpp
   model_options.cpp
+  scene_source.cpp
   info_command.cpp
   pose_command.cpp
   joints_command.cpp
@@ -17,7 +18,7 @@ target_link_libraries(marionette PRIVATE marionette_cli_commands)
 
 # The renderer (src/render), when it is built: `marionette render`.
 if(TARGET marionette_render)
-  target_sources(marionette_cli_commands PRIVATE render_command.cpp)
+  target_sources(marionette_cli_commands PRIVATE render_command.cpp bench_scene_command.cpp)
   target_link_libraries(marionette_cli_commands PUBLIC marionette_render)
   target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_RENDER)
 endif()

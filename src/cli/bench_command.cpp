@@ -178,6 +178,9 @@ void addBenchCommand(CLI::App& app) {
     loadCmd->add_option("--repeat", l->repeat, "Timed loads")->check(CLI::Range(1, 100000))->capture_default_str();
     loadCmd->add_flag("--json", l->json, "End with one JSON line");
     loadCmd->final_callback([l] { runLoad(*l); });
+#ifdef MARIONETTE_HAVE_RENDER
+    addBenchSceneCommand(*bench);  // `bench scene` (bench_scene_command.cpp): needs the renderer
+#endif
 }
 
 }  // namespace marionette::cli

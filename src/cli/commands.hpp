@@ -24,6 +24,7 @@ void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 #ifdef MARIONETTE_HAVE_RENDER
 void addRenderCommand(CLI::App& app);  // a picture, offscreen (render_command.cpp)
+void addBenchSceneCommand(CLI::App& bench);  // `bench scene`: frames of N instances (bench_scene_command.cpp)
 #endif
 #ifdef MARIONETTE_HAVE_VIEWER
 void addViewerCommands(CLI::App& app);  // `view` and the bare `marionette [MODEL]` (view_command.cpp)

@@ -1,24 +1,26 @@
-// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character, drawn
-// offscreen (EGL, Mesa's surfaceless platform: no display needed) by the viewer's renderer.
+// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character (or of
+// several side by side, or of a scene file), drawn offscreen (EGL, Mesa's surfaceless
+// platform: no display needed) by the viewer's renderer.
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/scene_source.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/renderer.hpp"
+#include "render/scene_view.hpp"
 
 namespace marionette::cli {
 
 namespace {
 struct RenderArgs {
-    ModelOptions model;
-    PoseOptions pose;
-    std::string output, size = "800x800", camera, target, colors = "plain", joint, method;
+    SceneSource source;  // MODEL [MORE...] or S.scene, --pose, --method, --shadows, --reflection
+    std::string output, size = "800x800", camera, target, colors = "plain", joint;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
     bool compare = false, noLegend = false;
@@ -79,12 +81,12 @@ void run(const RenderArgs& args) {
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
-    const CharacterPtr character = args.model.load();
-    printWarnings(*character);
-    Scene scene;
-    Instance& instance = scene.instances.emplace_back(character);
-    instance.method = &methodFromId(args.method);
-    instance.setPose(args.pose.resolve(*character));
+    AssetCache cache;
+    const Scene scene = args.source.load(cache);
+    render::applySceneSettings(scene.settings, options);
+    if (scene.empty() && (!args.joint.empty() || !args.select.empty()))
+        throw CLI::ValidationError("--joint", "the scene has no instance to pick joints on");
+    const CharacterPtr character = scene.empty() ? nullptr : scene.instances[0].characterPtr();
 
     if (!args.joint.empty()) {
         options.heatJoint = jointFromArgument(character->skeleton, args.joint, "--joint");
@@ -94,7 +96,7 @@ void run(const RenderArgs& args) {
     options.showMesh = !args.skeleton;
     options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
-    options.showFloor = !args.noFloor;
+    options.showFloor = options.showFloor && !args.noFloor;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
@@ -106,10 +108,7 @@ void run(const RenderArgs& args) {
     // unposed, and a raised limb still fits.
     const int views = args.compare ? 2 : 1;
     const render::Viewport first{0, 0, width / views, height};
-    render::OrbitCamera camera;
-    camera.yaw = 0.35f;
-    camera.pitch = 0.15f;
-    camera.frame(merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
+    render::OrbitCamera camera = render::sceneCamera(scene, first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 
@@ -135,21 +134,21 @@ void run(const RenderArgs& args) {
     // In the skeleton view only the joint spheres carry colors (their hues), so only the
     // joint legends apply there.
     const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-    if (!args.noLegend && colorsShown)
+    if (!args.noLegend && colorsShown && character)
         image = render::withLegend(
             image,
             render::colorModeInfo(options.colorMode)
-                .legend({*character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor}),
+                .legend({*character, scene.instances[0].positions(), options.effectiveHeatJoint(0), options.meshColor}),
             options.backgroundBottom);
     render::writeImage(args.output, image, args.quality);
 }
 }  // namespace
 
 void addRenderCommand(CLI::App& app) {
-    auto* cmd = app.add_subcommand("render", "Render a posed character to a PNG or JPEG, offscreen (no display needed)");
+    auto* cmd = app.add_subcommand("render", "Render a posed character, several side by side, or a scene file (.scene) to a "
+                                             "PNG or JPEG, offscreen (no display needed)");
     auto args = std::make_shared<RenderArgs>();
-    args->model.add(*cmd);
-    args->pose.add(*cmd);
+    args->source.add(*cmd);
     cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
@@ -161,7 +160,6 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
-    addMethodOption(*cmd, args->method);
     cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
     std::string colorsHelp = "Mesh colors:";

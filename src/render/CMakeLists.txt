@@ -16,6 +16,11 @@ add_library(marionette_render STATIC
   shaders.cpp
   primitives.cpp
   floor_grid.cpp
+  shadow_map.cpp
+  floor_reflection.cpp
+  floor_surface.cpp
+  floor_stage.cpp
+  scene_view.cpp
   gpu_skinning.cpp
   character_buffers.cpp
   renderer.cpp

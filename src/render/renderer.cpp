@@ -8,7 +8,7 @@
 #include "core/rig/mesh.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/character_buffers.hpp"
-#include "render/floor_grid.hpp"
+#include "render/floor_stage.hpp"
 #include "render/gl_program.hpp"
 #include "render/gpu_skinning.hpp"
 #include "render/primitives.hpp"
@@ -25,17 +25,27 @@ const Vec3 kSelectedColor{1.00f, 0.60f, 0.15f};
 
 // The normal matrix of a model-view: the inverse transpose of its linear part.
 Mat3 normalMatrix(const Mat4& modelView) { return modelView.topLeftCorner<3, 3>().inverse().transpose(); }
+
+// The key light in a view's space: towards the light, unit length. In the floor's mirror
+// pass the view holds the mirror too, so the reflection is lit as what it reflects.
+Vec3 lightInView(const Mat4& view, const ViewOptions& options) {
+    return (view.topLeftCorner<3, 3>() * -options.keyLightDirection).normalized();
+}
+
+// Depth only: the shadow map's pass through the mesh's vertex shader (skinning and all).
+const char* const kDepthFragment = "#version 330 core\nvoid main() {}\n";
 }  // namespace
 
 struct Renderer::Impl {
     GlProgram mesh{"mesh", {shaders::kMeshVertex, nullptr, shaders::kLitFragment, {}}};
     GlProgram feedback{"skinning feedback", {shaders::kMeshVertex, nullptr, nullptr, {"vWorldPosition"}}};
+    GlProgram depth{"shadow depth", {shaders::kMeshVertex, nullptr, kDepthFragment, {}}};
     GlProgram solid{"solid", {shaders::kSolidVertex, nullptr, shaders::kLitFragment, {}}};
     GlProgram lines{"lines", {shaders::kLineVertex, nullptr, shaders::kLineFragment, {}}};
     GlProgram background{"background", {shaders::kBackgroundVertex, nullptr, shaders::kBackgroundFragment, {}}};
     GpuPrimitive cube{unitCube()};
     GpuPrimitive sphere{unitSphere()};
-    FloorGrid floor;
+    FloorStage floor;
     unsigned emptyVao = 0;
 
     // GPU buffers per character, kept while the character lives; the weak pointer tells a
@@ -48,7 +58,7 @@ struct Renderer::Impl {
 
     Impl() {
         glGenVertexArrays(1, &emptyVao);
-        for (GlProgram* p : {&mesh, &feedback}) {
+        for (GlProgram* p : {&mesh, &feedback, &depth}) {
             p->use();
             p->set("uInfluenceJoints", int(kUnitJoints));
             p->set("uInfluenceWeights", int(kUnitWeights));
@@ -113,7 +123,7 @@ struct Renderer::Impl {
     }
 
     void drawMesh(const Instance& instance, int index, const Mat4& view, const Mat4& viewProjection,
-                  const ViewOptions& options) {
+                  const ViewOptions& options, GlProgram& program) {
         const Character& c = instance.character();
         if (c.mesh.triangleCount() == 0) return;
         CharacterBuffers& buffers = buffersFor(instance);
@@ -123,15 +133,15 @@ struct Renderer::Impl {
         const ColorModeInfo& mode = colorModeInfo(options.colorMode);
         const std::span<const Vec3> posed =
             mode.dependsOnPose ? std::span<const Vec3>(instance.positions(method)) : std::span<const Vec3>();
-        buffers.useColors(mode, {c, posed, options.effectiveHeatJoint(index), options.meshColor},
+        buffers.useColors(mode, {c, posed, options.effectiveHeatJoint(index), instance.color.value_or(options.meshColor)},
                           instance.poseRevision());
-        mesh.use();
-        mesh.set("uViewProjection", viewProjection);
-        mesh.set("uView", view);
-        mesh.set("uModel", Mat4(instance.worldMatrix().matrix()));
-        mesh.set("uSkinning", skinning);
-        mesh.set("uFlat", options.shading == Shading::Flat ? 1 : 0);
-        mesh.set("uLightDirection", Vec3(options.lightDirection.normalized()));
+        program.use();
+        program.set("uViewProjection", viewProjection);
+        program.set("uView", view);
+        program.set("uModel", Mat4(instance.worldMatrix().matrix()));
+        program.set("uSkinning", skinning);
+        program.set("uFlat", options.shading == Shading::Flat ? 1 : 0);
+        program.set("uLightDirection", lightInView(view, options));
         buffers.bindTextures();
         buffers.drawTriangles();
     }
@@ -158,7 +168,7 @@ struct Renderer::Impl {
 
         solid.use();
         solid.set("uProjection", projection);
-        solid.set("uLightDirection", Vec3(options.lightDirection.normalized()));
+        solid.set("uLightDirection", lightInView(view, options));
         solid.set("uFlat", 0);
         const Mat4 placedView = view * instance.worldMatrix().matrix();
         const AffineList& world = instance.jointWorld();
@@ -186,7 +196,7 @@ struct Renderer::Impl {
     void drawAxes(float length, float thickness, const Mat4& view, const Mat4& projection, const ViewOptions& options) {
         solid.use();
         solid.set("uProjection", projection);
-        solid.set("uLightDirection", Vec3(options.lightDirection.normalized()));
+        solid.set("uLightDirection", lightInView(view, options));
         solid.set("uFlat", 0);
         const Vec3 colors[3] = {{0.90f, 0.20f, 0.20f}, {0.25f, 0.80f, 0.25f}, {0.25f, 0.45f, 0.95f}};
         for (int axis = 0; axis < 3; ++axis) {
@@ -209,6 +219,8 @@ Renderer::Renderer() {
 }
 
 Renderer::~Renderer() = default;
+
+void Renderer::finish() { glFinish(); }
 
 std::string Renderer::glDescription() const {
     auto text = [](GLenum name) {
@@ -239,14 +251,25 @@ void Renderer::draw(const Scene& scene, const OrbitCamera& camera, const ViewOpt
     const Instance* first = nullptr;
     for (const Instance& i : scene.instances)
         if (i.visible && !first) first = &i;
-    if (options.showFloor && first) d.floor.draw(d.lines, bounds, viewProjection);
+    // One pass of the scene, for the floor's shadow map and mirror image.
+    const ScenePass pass = [&](const Mat4& passView, const Mat4& passProjection, bool depthOnly) {
+        for (int i = 0; i < scene.size(); ++i) {
+            const Instance& instance = scene.instances[i];
+            if (!instance.visible) continue;
+            if (options.showMesh) d.drawMesh(instance, i, passView, passProjection * passView, options, depthOnly ? d.depth : d.mesh);
+            if (options.showSkeleton && (!depthOnly || !options.showMesh))
+                d.drawSkeleton(instance, i, passView, passProjection, options);
+        }
+    };
+    if (options.showFloor && first)
+        d.floor.draw(scene, bounds, camera.eye(), view, projection, viewport, options, d.lines, pass);
     if (options.showAxes) {
         const float thickness = first ? 0.5f * skeletonSizes(first->character().skeleton).boneHalfWidth : 0.01f;
         d.drawAxes(0.6f * size, thickness, view, projection, options);
     }
     if (options.showMesh)
         for (int i = 0; i < scene.size(); ++i)
-            if (scene.instances[i].visible) d.drawMesh(scene.instances[i], i, view, viewProjection, options);
+            if (scene.instances[i].visible) d.drawMesh(scene.instances[i], i, view, viewProjection, options, d.mesh);
     if (options.showSkeleton) {
         // Over a mesh the skeleton would be hidden inside it: draw it on top (an x-ray).
         if (options.showMesh) glClear(GL_DEPTH_BUFFER_BIT);

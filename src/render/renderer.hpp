@@ -38,6 +38,9 @@ public:
     // CPU kernels. Throws when the method has no GPU variant.
     std::vector<Vec3> gpuSkinnedPositions(const Instance& instance, const SkinningMethod& method);
 
+    // Waits until everything drawn so far is done (glFinish): for timings.
+    void finish();
+
     // "OpenGL 4.5 (Core Profile) Mesa ..., llvmpipe ...": what the context is.
     std::string glDescription() const;
 

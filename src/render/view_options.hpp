@@ -6,6 +6,7 @@
 
 #include "core/math.hpp"
 #include "core/scene/scene.hpp"
+#include "core/scene/scene_settings.hpp"
 #include "core/skinning/skinning_method.hpp"
 
 namespace marionette::render {
@@ -31,7 +32,9 @@ struct ViewOptions {
     bool showMesh = true;
     bool showSkeleton = false;
     bool showAxes = false;
-    bool showFloor = true;
+    bool showFloor = true;        // the floor under the scene: a surface with a grid
+    bool showShadows = true;      // the characters' shadows on the floor (key light's shadow map)
+    bool showReflection = false;  // the floor mirrors the characters, fading with height
     Shading shading = Shading::Flat;
 
     ColorMode colorMode = ColorMode::Plain;
@@ -54,7 +57,9 @@ struct ViewOptions {
     Vec3 backgroundTop{0.36f, 0.42f, 0.50f};     // a vertical gradient, top to bottom
     Vec3 backgroundBottom{0.13f, 0.14f, 0.17f};
     Vec3 meshColor{0.80f, 0.70f, 0.60f};
-    Vec3 lightDirection{-0.4f, 0.8f, 0.6f};      // towards the light, in camera space
+    // The key light: the direction it shines in, world space (a scene's "light"). Shadows
+    // follow it; a dim fill from the camera's side keeps the far side readable.
+    Vec3 keyLightDirection = defaultLightDirection();
 
     // The method instance i is drawn with under these options.
     const SkinningMethod& methodFor(const Instance& instance) const {

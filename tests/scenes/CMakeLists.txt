@@ -5,3 +5,13 @@ marionette_add_gtest(scene_tests
     scene_file_test.cpp
     scene_loader_test.cpp
   LIBS marionette_core)
+
+if(MARIONETTE_GUI)
+  set(scene_render_env "")
+  if(MARIONETTE_SANITIZE)
+    set(scene_render_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # as tests/render: Mesa's own leaks
+  endif()
+  marionette_add_gtest(scene_render_tests SOURCES scene_render_test.cpp LIBS marionette_render ENVIRONMENT ${scene_render_env})
+  # `render S.scene`, `render M1 M2`, the floor switches and bad scenes, end to end.
+  marionette_add_shell_test(scene_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh)
+endif()

@@ -1,0 +1,71 @@
+#include "cli/scene_source.hpp"
+
+#include "core/io/format_registry.hpp"
+#include "core/io/scene/scene_loader.hpp"
+#include "core/scene/scene_layout.hpp"
+
+namespace marionette::cli {
+
+bool isSceneFile(const std::string& model) { return lowerExtension(model) == ".scene"; }
+
+void SceneSource::add(CLI::App& cmd, bool required) {
+    model.add(cmd, required);
+    cmd.add_option("MORE", moreModels, "More characters, side by side with MODEL, spaced by their bounding boxes");
+    pose.add(cmd);
+    methodOption_ = addMethodOption(cmd, method);
+    auto* on = cmd.add_flag("--shadows", shadows, "Shadows of the characters on the floor (the default)");
+    auto* off = cmd.add_flag("--no-shadows", noShadows, "No shadows on the floor");
+    on->excludes(off);
+    auto* mirror = cmd.add_flag("--reflection", reflection, "The floor mirrors the characters, fading with height (default: off)");
+    auto* noMirror = cmd.add_flag("--no-reflection", noReflection, "No reflection, whatever a scene file says");
+    mirror->excludes(noMirror);
+}
+
+Scene SceneSource::load(AssetCache& cache) const {
+    Scene scene;
+    if (isSceneFile(model.model)) {
+        if (pose.given()) throw CLI::ValidationError("--pose", "a scene file gives its instances' poses itself");
+        if (!moreModels.empty())
+            throw CLI::ValidationError("MORE", "a scene file names its models itself; give it alone");
+        if (!model.skel.empty() || !model.mesh.empty() || !model.weights.empty() || model.skin >= 0 || model.rawWeights)
+            throw CLI::ValidationError("MODEL", "--skel, --mesh, --weights, --skin and --raw-weights are for one model, "
+                                                "not for a scene file");
+        scene = loadScene(model.model, cache);
+    } else {
+        const AssetSpec first = model.spec();
+        const CharacterPtr character = cache.character(first);
+        printWarnings(*character);
+        Instance& instance = scene.instances.emplace_back(character);
+        instance.source.model = first.model;
+        instance.setPose(pose.resolve(*character));
+        if (pose.given()) {
+            instance.source.pose = pose.pose;
+            instance.source.poseRevision = instance.poseRevision();
+        }
+        for (const std::string& more : moreModels) {
+            AssetSpec spec = AssetSpec::fromArgument(more);
+            spec.rawWeights = model.rawWeights;
+            const CharacterPtr c = cache.character(spec);
+            printWarnings(*c);
+            scene.instances.emplace_back(c).source.model = more;
+        }
+        if (!moreModels.empty()) arrangeSideBySide(scene);
+    }
+    const bool methodGiven = methodOption_ && methodOption_->count() > 0;
+    if (methodGiven || !isSceneFile(model.model))
+        for (Instance& i : scene.instances) i.method = &methodFromId(method);
+    SceneSettings& s = scene.settings;
+    if (shadows) s.shadows = true;
+    if (noShadows) s.shadows = false;
+    if (reflection) s.reflection = true;
+    if (noReflection) s.reflection = false;
+    return scene;
+}
+
+std::string SceneSource::describe() const {
+    const std::string first = isSceneFile(model.model) ? model.model : model.spec().describe();
+    if (moreModels.empty()) return first;
+    return first + " and " + std::to_string(moreModels.size()) + " more";
+}
+
+}  // namespace marionette::cli
