@@ -4,13 +4,15 @@
 // (once per instance), and draw submission (the renderer's calls, GPU skinning by
 // default: only each instance's joint matrices are uploaded); then on the "GPU" the time
 // until glFinish returns. Under llvmpipe the GPU is the CPU too: its vertex and fragment
-// work shows partly in submission and partly in the finish. An empty scene (the
+// work shows partly in submission and partly in the finish; --noop runs Mesa's no-op
+// driver instead, which draws nothing, to show the CPU's own cost. An empty scene (the
 // background and nothing else) is the baseline, measured in the same run.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstdlib>
+#include <malloc.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,7 +34,7 @@ struct SceneBenchArgs {
     std::vector<int> counts{1, 10, 100};
     int frames = 60;
     std::string size = "800x600";
-    bool cpuSkinning = false, noShadows = false, reflection = false, json = false;
+    bool cpuSkinning = false, noShadows = false, reflection = false, noop = false, json = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -43,12 +45,13 @@ double median(std::vector<double> v) {
     return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-// Resident memory of this process, in bytes (Linux).
-double residentBytes() {
-    std::ifstream statm("/proc/self/statm");
-    double pages = 0, resident = 0;
-    statm >> pages >> resident;
-    return resident * 4096.0;
+// Bytes allocated on the heap right now (glibc).
+double heapBytes() { return double(mallinfo2().uordblks); }
+
+std::string kilobytes(double bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", bytes / 1024.0);
+    return text;
 }
 
 // A cycle of poses: every joint swinging on its own phase, as a clip would turn them.
@@ -93,6 +96,9 @@ void runSceneBench(const SceneBenchArgs& a) {
     const CharacterPtr character = loadCharacter(AssetSpec::fromArgument(a.model));
     const std::vector<Pose> poses = poseCycle(*character, 48);
 
+    // Mesa's no-op driver accepts every GL call and draws nothing: what is left is the
+    // CPU's own cost (ours and the GL state tracker's), without llvmpipe's rasterizing.
+    if (a.noop) setenv("GALLIUM_NOOP", "1", 1);
     render::OffscreenContext context;
     render::OffscreenFramebuffer framebuffer(width, height, 1);
     render::Renderer renderer;
@@ -105,10 +111,17 @@ void runSceneBench(const SceneBenchArgs& a) {
     std::vector<int> counts{0};  // the empty scene: the baseline
     for (int n : a.counts) counts.push_back(n);
     std::vector<Timing> results;
-    double previousBytes = 0;
-    int previousCount = 0;
     for (int n : counts) {
+        // What an instance costs in memory: the scene built, posed and through forward
+        // kinematics (and CPU skinning when that is asked for), before anything is drawn.
+        const double before = heapBytes();
         Scene scene = gridScene(character, n);
+        for (int i = 0; i < scene.size(); ++i) {
+            scene.instances[i].setPose(poses[std::size_t(7 * i) % poses.size()]);
+            scene.instances[i].skinTransforms();
+            if (a.cpuSkinning) scene.instances[i].positions();
+        }
+        const double perInstance = n > 0 ? (heapBytes() - before) / n : 0.0;
         const render::OrbitCamera camera = render::sceneCamera(scene, viewport.aspect());
         std::vector<double> pose, fk, submit, finish, frame;
         for (int f = -5; f < a.frames; ++f) {  // five frames of warm-up
@@ -128,10 +141,6 @@ void runSceneBench(const SceneBenchArgs& a) {
             pose.push_back(tPose), fk.push_back(tFk), submit.push_back(tSubmit), finish.push_back(tFinish);
             frame.push_back(msSince(start));
         }
-        const double bytes = residentBytes();
-        const double perInstance = n > previousCount && previousCount > 0 ? (bytes - previousBytes) / (n - previousCount) : 0;
-        previousBytes = bytes;
-        previousCount = n;
         results.push_back({n, median(pose), median(fk), median(submit), median(finish), median(frame), perInstance});
     }
 
@@ -145,9 +154,9 @@ void runSceneBench(const SceneBenchArgs& a) {
     for (const Timing& t : results)
         std::printf("  %9d %9.3f %9.3f %9.3f %11.3f %9.3f %9.3f %9.1f %12s\n", t.instances, t.poseMs, t.fkMs, t.submitMs,
                     t.poseMs + t.fkMs + t.submitMs, t.finishMs, t.frameMs, 1000.0 / t.frameMs,
-                    t.bytesPerInstance > 0 ? std::to_string(int(t.bytesPerInstance / 1024.0 + 0.5)).c_str() : "-");
-    std::printf("  (medians; instances 0 is the baseline: background and nothing else; KB/instance: resident memory "
-                "growth from the previous row)\n");
+                    t.bytesPerInstance > 0 ? kilobytes(t.bytesPerInstance).c_str() : "-");
+    std::printf("  (medians; instances 0 is the baseline: background and nothing else; KB/instance: heap memory "
+                "the posed scene adds, per instance, before drawing)\n");
     if (a.json) {
         std::printf("{\"model\":\"%s\",\"skinning\":\"%s\",\"rows\":[", character->name.c_str(), a.cpuSkinning ? "cpu" : "gpu");
         for (std::size_t k = 0; k < results.size(); ++k) {
@@ -173,6 +182,7 @@ void addBenchSceneCommand(CLI::App& bench) {
     cmd->add_flag("--cpu-skinning", a->cpuSkinning, "Skin on the CPU (default: GPU skinning)");
     cmd->add_flag("--no-shadows", a->noShadows, "Without the floor's shadows");
     cmd->add_flag("--reflection", a->reflection, "With the floor's reflection");
+    cmd->add_flag("--noop", a->noop, "Through Mesa's no-op driver (GALLIUM_NOOP): the CPU's own cost, nothing drawn");
     cmd->add_flag("--json", a->json, "End with one JSON line");
     cmd->final_callback([a] { runSceneBench(*a); });
 }

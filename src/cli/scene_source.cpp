@@ -1,5 +1,7 @@
 #include "cli/scene_source.hpp"
 
+#include <sstream>
+
 #include "core/io/format_registry.hpp"
 #include "core/io/scene/scene_loader.hpp"
 #include "core/scene/scene_layout.hpp"
@@ -19,7 +21,22 @@ void SceneSource::add(CLI::App& cmd, bool required) {
     auto* mirror = cmd.add_flag("--reflection", reflection, "The floor mirrors the characters, fading with height (default: off)");
     auto* noMirror = cmd.add_flag("--no-reflection", noReflection, "No reflection, whatever a scene file says");
     mirror->excludes(noMirror);
+    cmd.add_option("--light", light, "X,Y,Z: the direction the key light shines in, world space (default: a scene's "
+                                     "own, else -0.4,-1,-0.3: from above, the right and the front)");
 }
+
+namespace {
+Vec3 parseDirection(const std::string& text) {
+    std::istringstream in(text);
+    Vec3 d;
+    char comma1 = 0, comma2 = 0, extra = 0;
+    if (!(in >> d.x() >> comma1 >> d.y() >> comma2 >> d.z()) || comma1 != ',' || comma2 != ',' || (in >> extra) ||
+        !d.allFinite())
+        throw CLI::ValidationError("--light", "'" + text + "' is not X,Y,Z");
+    if (!(d.norm() > 1e-12f)) throw CLI::ValidationError("--light", "the light's direction is zero");
+    return d;
+}
+}  // namespace
 
 Scene SceneSource::load(AssetCache& cache) const {
     Scene scene;
@@ -59,6 +76,7 @@ Scene SceneSource::load(AssetCache& cache) const {
     if (noShadows) s.shadows = false;
     if (reflection) s.reflection = true;
     if (noReflection) s.reflection = false;
+    if (!light.empty()) s.lightDirection = parseDirection(light);
     return scene;
 }
 

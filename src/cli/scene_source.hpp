@@ -23,8 +23,9 @@ struct SceneSource {
     std::string method;
     std::vector<std::string> moreModels;  // MODEL2 ...: beside MODEL
     bool shadows = false, noShadows = false, reflection = false, noReflection = false;
+    std::string light;  // --light X,Y,Z: the way the key light shines
 
-    // MODEL [MODEL2 ...], the model options, --pose, --method and the floor switches.
+    // MODEL [MODEL2 ...], the model options, --pose, --method, the floor switches and --light.
     // required: as ModelOptions::add.
     void add(CLI::App& cmd, bool required = true);
 

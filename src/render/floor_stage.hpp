@@ -4,8 +4,10 @@
 // floor's surface and its grid go over the background.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <vector>
 
 #include "core/scene/scene.hpp"
 #include "render/camera.hpp"
@@ -22,8 +24,8 @@ namespace marionette::render {
 using ScenePass = std::function<void(const Mat4& view, const Mat4& projection, bool depthOnly)>;
 
 // A sphere that holds every visible caster in its current pose: the rest bounds and the
-// posed joints, with a margin for flesh around the joints. Cheap (no skinning), so GPU
-// skinning stays on the GPU.
+// posed joints (sceneReachBounds), with a margin for flesh around the joints. Cheap (no
+// skinning), so GPU skinning stays on the GPU.
 struct CasterSphere {
     Vec3 center;
     float radius;
@@ -38,9 +40,22 @@ public:
               const Viewport& viewport, const ViewOptions& options, GlProgram& lines, const ScenePass& pass);
 
 private:
+    // What the shadow map was made from: it is drawn again only when one of these changed
+    // (a pose, a placement, the light ...), not when only the camera moved.
+    struct ShadowInputs {
+        // Weak: a character that died keeps its control block, so a new one can never pass
+        // for it by landing at the same address.
+        std::vector<std::weak_ptr<const Character>> characters;  // per visible instance
+        std::vector<std::uint64_t> instances;  // per visible instance: pose revision, method
+        std::vector<float> numbers;            // placements, the light, what is shown
+        bool sameAs(const ShadowInputs& other) const;
+    };
+    static ShadowInputs shadowInputs(const Scene& scene, const ViewOptions& options);
+
     FloorGrid grid_;
     FloorSurface surface_;
     std::unique_ptr<ShadowMap> shadows_;            // made on first use
+    ShadowInputs shadowsOf_;
     std::unique_ptr<FloorReflection> reflection_;  // likewise
 };
 

@@ -41,7 +41,7 @@ OrbitCamera sceneCamera(const Scene& scene, float aspect) {
     const SceneCamera& c = scene.settings.camera;
     OrbitCamera camera;
     setCameraAngles(camera, c.yawDegrees.value_or(kDefaultYawDegrees), c.pitchDegrees.value_or(kDefaultPitchDegrees));
-    const Bounds bounds = merge(sceneRestBounds(scene), scenePosedBounds(scene));
+    const Bounds bounds = sceneReachBounds(scene);
     camera.target = c.target.value_or(bounds.center());
     if (c.distance) camera.distance = *c.distance;
     else if (bounds.radius() > 1e-6f) camera.distance = fittingDistance(camera, bounds, aspect);

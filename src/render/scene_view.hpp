@@ -16,8 +16,9 @@ constexpr float kDefaultPitchDegrees = 8.6f;
 void applySceneSettings(const SceneSettings& settings, ViewOptions& options);
 
 // The scene's camera: what it sets, and for what it leaves unset the default angles and a
-// target and distance that frame the scene (its rest pose and its pose together, so the
-// characters stay where they would stand unposed and a raised limb still fits).
+// target and distance that frame the scene (its rest bounds and its posed joints, so the
+// characters stay where they would stand unposed and a raised limb still fits; found
+// without skinning, so GPU-skinned instances keep no skinned positions).
 OrbitCamera sceneCamera(const Scene& scene, float aspect);
 
 // Degrees to the camera's radians, the pitch held inside (-89, 89) as render --camera does.

@@ -28,6 +28,10 @@ sed 's/"camera"/"reflection": true, "shadows": false, "camera"/' "$tmp/s/two.sce
 "$M" render "$tmp/s/mirror.scene" --size 160x120 -o "$tmp/mirror2.png" && ok || bad "a scene with a reflection"
 "$M" render "$tmp/s/mirror.scene" --size 160x120 --shadows --no-reflection -o "$tmp/over.png" && ok || bad "switches over a scene"
 cmp -s "$tmp/over.png" "$tmp/two.png" && ok || bad "--shadows --no-reflection should give the default picture"
+"$M" render "$tmp/s/two.scene" --size 160x120 --light 1,-1,0 -o "$tmp/light.png" && ok || bad "--light"
+cmp -s "$tmp/two.png" "$tmp/light.png" && bad "--light changed nothing" || ok
+expect_fail "bad light" "X,Y,Z" "$M" render "$tmp/s/two.scene" --light 1,2 -o "$tmp/x.png"
+expect_fail "zero light" "zero" "$M" render "$tmp/s/two.scene" --light 0,0,0 -o "$tmp/x.png"
 expect_fail "both shadow switches" "excludes" "$M" render "$tmp/s/two.scene" --shadows --no-shadows -o "$tmp/x.png"
 
 # Several models side by side, and one alone.

@@ -157,6 +157,21 @@ TEST_F(SceneRender, ShadowsFollowThePlacement) {
     EXPECT_NEAR(brightness(colorAt(with, camera, kInShadow)), brightness(colorAt(without, camera, kInShadow)), 0.01f);
 }
 
+TEST_F(SceneRender, ShadowsFollowThePose) {
+    Scene s = columnScene();
+    const OrbitCamera camera = downOnTheFloor();
+    ViewOptions o = optionsFor(s);
+    const Image rest = render(s, camera, o);
+    // Leaning 40 degrees towards -X, against the light: its shadow shrinks back to its foot.
+    s.instances[0].setJointTransform(0, 0, 0, 0.7f);
+    const Image leaning = render(s, camera, o);
+    o.showShadows = false;
+    const Image unlit = render(s, camera, o);
+    EXPECT_LT(brightness(colorAt(rest, camera, kInShadow)), brightness(colorAt(unlit, camera, kInShadow)) - 0.08f);
+    EXPECT_NEAR(brightness(colorAt(leaning, camera, kInShadow)), brightness(colorAt(unlit, camera, kInShadow)), 0.01f)
+        << "the shadow map was not made again for the new pose";
+}
+
 TEST_F(SceneRender, AReflectionAppearsBelowTheFloorLineFadingWithHeight) {
     Scene s = columnScene();
     s.instances[0].color = Vec3(0.9f, 0.1f, 0.1f);

@@ -43,8 +43,11 @@ Bounds merge(const Bounds& a, const Bounds& b) { return {a.min.cwiseMin(b.min), 
 
 Bounds restBounds(const Instance& instance) {
     const Character& c = instance.character();
-    const Bounds local = c.hasMesh() ? boundsOf(c.mesh.positions) : jointBounds(c.skeleton.restWorlds());
-    return transformed(local, instance.worldMatrix());
+    // Made once per character and shared by its instances: a scene of 100 asks every frame.
+    const auto local = c.derived.get<Bounds>("rest bounds", [&] {
+        return std::make_shared<const Bounds>(c.hasMesh() ? boundsOf(c.mesh.positions) : jointBounds(c.skeleton.restWorlds()));
+    });
+    return transformed(*local, instance.worldMatrix());
 }
 
 Bounds posedBounds(const Instance& instance) {
@@ -53,7 +56,12 @@ Bounds posedBounds(const Instance& instance) {
     return transformed(local, instance.worldMatrix());
 }
 
+Bounds reachBounds(const Instance& instance) {
+    return merge(restBounds(instance), transformed(jointBounds(instance.jointWorld()), instance.worldMatrix()));
+}
+
 Bounds sceneRestBounds(const Scene& scene) { return unionOver(scene, restBounds); }
+Bounds sceneReachBounds(const Scene& scene) { return unionOver(scene, reachBounds); }
 Bounds scenePosedBounds(const Scene& scene) { return unionOver(scene, posedBounds); }
 
 }  // namespace marionette

@@ -11,9 +11,14 @@ namespace marionette {
 Bounds restBounds(const Instance& instance);
 // The bounds of the current skinned mesh and joints: what "frame the character" frames.
 Bounds posedBounds(const Instance& instance);
+// The rest bounds and the current pose's joints together: where the character reaches,
+// found without skinning it. Cheap (a scene of 100 asks every frame for its shadows),
+// and it leaves no skinned positions behind when the skinning runs on the GPU.
+Bounds reachBounds(const Instance& instance);
 // Unions over the visible instances ({0,0} when none).
 Bounds sceneRestBounds(const Scene& scene);
 Bounds scenePosedBounds(const Scene& scene);
+Bounds sceneReachBounds(const Scene& scene);
 // a and b together.
 Bounds merge(const Bounds& a, const Bounds& b);
 
