@@ -13,6 +13,7 @@ namespace {
 const std::vector<std::string> kModelExtensions = {".skel"};
 const std::vector<std::string> kPoseExtensions = {".pose", ".txt"};
 const std::vector<std::string> kImageExtensions = {".png", ".jpg", ".jpeg"};
+const std::vector<std::string> kSceneExtensions = {".scene"};
 }  // namespace
 
 void FileDialog::open(FileDialogPurpose purpose, const std::string& initialPath) {
@@ -39,14 +40,20 @@ const char* FileDialog::title() const {
         case FileDialogPurpose::LoadPose: return "Load pose";
         case FileDialogPurpose::SavePose: return "Save pose";
         case FileDialogPurpose::SaveBitmap: return "Save bitmap file";
+        case FileDialogPurpose::AddModel: return "Add a model to the scene";
+        case FileDialogPurpose::OpenScene: return "Open scene";
+        case FileDialogPurpose::SaveScene: return "Save scene";
     }
     return "File";
 }
 
 const std::vector<std::string>& FileDialog::extensions() const {
     switch (purpose_) {
-        case FileDialogPurpose::OpenModel: return kModelExtensions;
+        case FileDialogPurpose::OpenModel:
+        case FileDialogPurpose::AddModel: return kModelExtensions;
         case FileDialogPurpose::SaveBitmap: return kImageExtensions;
+        case FileDialogPurpose::OpenScene:
+        case FileDialogPurpose::SaveScene: return kSceneExtensions;
         default: return kPoseExtensions;
     }
 }
@@ -73,10 +80,12 @@ std::optional<std::string> FileDialog::draw() {
         popupShown_ = false;
         return std::nullopt;
     }
-    if (purpose_ == FileDialogPurpose::OpenModel)
+    if (purpose_ == FileDialogPurpose::OpenModel || purpose_ == FileDialogPurpose::AddModel)
         ImGui::TextWrapped("A .skel file or a prefix P (reads P.skel, P.obj, P.attach), or a built-in name.");
     else if (purpose_ == FileDialogPurpose::SaveBitmap)
         ImGui::TextWrapped("The 3D view as PNG or JPEG, chosen by the extension (.png, .jpg).");
+    else if (purpose_ == FileDialogPurpose::SaveScene)
+        ImGui::TextWrapped("A .scene file; edited poses are saved beside it (NAME.INSTANCE.pose).");
     ImGui::TextDisabled("%s", listing_.directory.c_str());
 
     const float footer = ImGui::GetFrameHeightWithSpacing() * 2 + (error_.empty() ? 0 : ImGui::GetTextLineHeightWithSpacing() * 2);
@@ -104,7 +113,8 @@ std::optional<std::string> FileDialog::draw() {
     ImGui::SetNextItemWidth(-1);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     if (ImGui::InputText("##path", &path_, ImGuiInputTextFlags_EnterReturnsTrue)) chosen = path_;
-    const bool saving = purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap;
+    const bool saving = purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap ||
+                        purpose_ == FileDialogPurpose::SaveScene;
     if (ImGui::Button(saving ? "Save" : "Open", ImVec2(120, 0))) chosen = path_;
     ImGui::SameLine();
     if (ImGui::Button("Cancel", ImVec2(120, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {

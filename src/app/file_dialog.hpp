@@ -12,7 +12,7 @@
 
 namespace marionette::app {
 
-enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap };
+enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap, AddModel, OpenScene, SaveScene };
 
 class FileDialog {
 public:

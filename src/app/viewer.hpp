@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/rig/character.hpp"
+#include "core/scene/scene.hpp"
 
 namespace marionette::app {
 
@@ -19,5 +20,8 @@ struct ViewerOptions {
 
 // Throws NoDisplayError (gl_window.hpp) when there is no screen to open the window on.
 void runViewer(CharacterPtr character, const ViewerOptions& options);
+// The same on a scene: several instances (a scene file, models side by side), its
+// camera, light, floor, shadows and reflection.
+void runViewer(Scene scene, const ViewerOptions& options);
 
 }  // namespace marionette::app

@@ -7,17 +7,24 @@
 #include <cmath>
 
 #include "app/tools/tool_list.hpp"
+#include "render/scene_view.hpp"
 
 namespace marionette::app {
 
 void runViewer(CharacterPtr character, const ViewerOptions& options) {
-    ViewerApp app(std::move(character), options);
+    Scene scene;
+    scene.instances.emplace_back(std::move(character));
+    runViewer(std::move(scene), options);
+}
+
+void runViewer(Scene scene, const ViewerOptions& options) {
+    ViewerApp app(std::move(scene), options);
     app.run();
 }
 
-ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
+ViewerApp::ViewerApp(Scene scene, const ViewerOptions& options)
     : window_(options.width, options.height, "Marionette"),
-      doc_(std::move(character), options.sourceLabel),
+      doc_(std::move(scene), options.sourceLabel),
       options_(options),
       tools_(makeTools()) {
     const std::vector<Tool*> tools = toolPointers();
@@ -29,6 +36,9 @@ ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
     camera_.yaw = 0.5f;
     layoutPanes();
     context().frameScene();
+    // A scene file's own view: its camera (what it sets of it), light, floor and shadows.
+    render::applySceneSettings(doc_.scene().settings, view_);
+    render::applySceneCamera(doc_.scene().settings.camera, camera_);
     if (!options.posePath.empty()) {
         if (auto error = doc_.loadPose(0, options.posePath)) status_.error(*error);
         else status_.info("loaded pose " + options.posePath);

@@ -32,7 +32,7 @@ namespace marionette::app {
 
 class ViewerApp {
 public:
-    ViewerApp(CharacterPtr character, const ViewerOptions& options);
+    ViewerApp(Scene scene, const ViewerOptions& options);
     ~ViewerApp();
     void run();
 

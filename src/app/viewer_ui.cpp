@@ -361,6 +361,9 @@ void ViewerApp::onFileChosen(const std::string& path) {
             }
             pendingBitmap_ = path;  // written from the next frame, without the panels over it
             break;
+        case FileDialogPurpose::AddModel:
+        case FileDialogPurpose::OpenScene:
+        case FileDialogPurpose::SaveScene: break;  // the Scene tool's own dialog (scene_tool.cpp)
     }
     fileDialog_.close();
 }

@@ -1,5 +1,6 @@
-// `marionette view [MODEL]` and the bare form `marionette [MODEL]` (the assignment's
-// `a2 data/Model1`): open the interactive viewer. With no MODEL, the built-in humanoid.
+// `marionette view [MODEL...]` and the bare form `marionette [MODEL...]` (the assignment's
+// `a2 data/Model1`): open the interactive viewer. With no MODEL, the built-in humanoid;
+// several MODELs stand side by side; a scene file (S.scene) opens as its scene.
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -9,14 +10,14 @@
 #include "app/viewer.hpp"
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/scene_source.hpp"
 
 namespace marionette::cli {
 
 namespace {
 
 struct ViewArgs {
-    ModelOptions model;
-    PoseOptions pose;
+    SceneSource source;  // MODEL [MORE...] or S.scene, --pose, --method, --shadows, --reflection, --light
     std::string size = "1280x800";
 };
 
@@ -31,14 +32,18 @@ void parseSize(const std::string& text, int& width, int& height) {
 void runView(const ViewArgs& args) {
     app::ViewerOptions options;
     parseSize(args.size, options.width, options.height);
-    options.posePath = args.pose.pose;
-    const AssetSpec source = args.model.spec();
-    options.sourceLabel = source.describe();
+    options.sourceLabel = args.source.describe();
     // Load before opening a window: a bad file is a `file:line: what` on stderr and exit 1.
-    const CharacterPtr character = args.model.load();
-    printWarnings(*character);
+    // A --pose file is the exception: the viewer loads it, and says in the window if it is bad.
+    SceneSource source = args.source;
+    if (source.pose.given() && isSceneFile(source.model.model))
+        throw CLI::ValidationError("--pose", "a scene file gives its instances' poses itself");
+    options.posePath = source.pose.pose;
+    source.pose.pose.clear();
+    AssetCache cache;
+    Scene scene = source.load(cache);
     try {
-        app::runViewer(character, options);
+        app::runViewer(std::move(scene), options);
     } catch (const app::NoDisplayError& e) {
         throw std::runtime_error(std::string("view: ") + e.what() +
                                  "\nThere is no display to show the viewer on. To get a picture without one, use\n"
@@ -47,8 +52,7 @@ void runView(const ViewArgs& args) {
 }
 
 void addViewOptions(CLI::App& cmd, ViewArgs& args) {
-    args.model.add(cmd, false);
-    args.pose.add(cmd);
+    args.source.add(cmd, false);
     cmd.add_option("--size", args.size, "Window size WxH")->capture_default_str();
 }
 

@@ -48,4 +48,16 @@ OrbitCamera sceneCamera(const Scene& scene, float aspect) {
     return camera;
 }
 
+void applySceneCamera(const SceneCamera& c, OrbitCamera& out) {
+    constexpr float kDegrees = 180.0f / 3.14159265358979f;
+    setCameraAngles(out, c.yawDegrees.value_or(out.yaw * kDegrees), c.pitchDegrees.value_or(out.pitch * kDegrees));
+    if (c.distance) out.distance = *c.distance;
+    if (c.target) out.target = *c.target;
+}
+
+SceneCamera sceneCameraOf(const OrbitCamera& camera) {
+    constexpr float kDegrees = 180.0f / 3.14159265358979f;
+    return {camera.yaw * kDegrees, camera.pitch * kDegrees, camera.distance, camera.target};
+}
+
 }  // namespace marionette::render

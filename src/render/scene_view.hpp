@@ -21,6 +21,11 @@ void applySceneSettings(const SceneSettings& settings, ViewOptions& options);
 // without skinning, so GPU-skinned instances keep no skinned positions).
 OrbitCamera sceneCamera(const Scene& scene, float aspect);
 
+// What `camera` sets, and only that, onto an orbit camera.
+void applySceneCamera(const SceneCamera& camera, OrbitCamera& out);
+// The orbit camera as a scene file stores it (degrees).
+SceneCamera sceneCameraOf(const OrbitCamera& camera);
+
 // Degrees to the camera's radians, the pitch held inside (-89, 89) as render --camera does.
 void setCameraAngles(OrbitCamera& camera, float yawDegrees, float pitchDegrees);
 

@@ -24,3 +24,7 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
 set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The Scene tool (outliner, light, shadows, reflection, scene files) in the real window.
+marionette_add_shell_test(scene_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_window_test.sh)
+set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

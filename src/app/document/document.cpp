@@ -34,8 +34,23 @@ Document::State Document::freshState(std::vector<CharacterPtr> characters, std::
     return s;
 }
 
+Document::State Document::sceneState(Scene scene, std::string sourceLabel) {
+    State s;
+    for (const Instance& instance : scene.instances) {
+        s.records.push_back({instance.pose(), instance.source.pose});
+        s.savedLayout.push_back(layoutOf(instance));
+    }
+    s.scene = std::move(scene);
+    s.selection.reset(s.scene.size());
+    s.sourceLabel = std::move(sourceLabel);
+    return s;
+}
+
 Document::Document(CharacterPtr character, std::string sourceLabel)
     : state_(freshState({std::move(character)}, std::move(sourceLabel))) {}
+
+Document::Document(Scene scene, std::string sourceLabel)
+    : state_(sceneState(std::move(scene), std::move(sourceLabel))) {}
 
 int Document::activeInstance() const {
     const int i = state_.selection.instance();
@@ -97,14 +112,16 @@ std::optional<std::string> Document::openModel(const AssetSpec& source) {
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
-    openCharacter(std::move(loaded), source.describe());
+    openCharacter(std::move(loaded), source.describe(), source.model);
     return std::nullopt;
 }
 
-void Document::openCharacter(CharacterPtr character, std::string sourceLabel) {
+void Document::openCharacter(CharacterPtr character, std::string sourceLabel, std::string model) {
     const std::string label = "Open " + character->name;
+    State state = freshState({std::move(character)}, std::move(sourceLabel));
+    state.scene.instances[0].source.model = std::move(model);  // what a saved scene names
     history_.seal();
-    perform(std::make_unique<ReplaceSceneCommand>(label, freshState({std::move(character)}, std::move(sourceLabel))));
+    perform(std::make_unique<ReplaceSceneCommand>(label, std::move(state)));
     history_.seal();
 }
 

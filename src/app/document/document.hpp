@@ -49,6 +49,8 @@ class Document {
 public:
     // A scene of one instance of `character`, in its rest pose, with nothing to save.
     Document(CharacterPtr character, std::string sourceLabel);
+    // A scene as given (a scene file, several models side by side), with nothing to save.
+    Document(Scene scene, std::string sourceLabel);
 
     // ---- reading ------------------------------------------------------------------------
     const Scene& scene() const { return state_.scene; }
@@ -87,7 +89,8 @@ public:
     // Opening is undoable (Undo "Open Model1" brings back the scene, pose and selection
     // before it): a model dropped on the window by mistake costs nothing.
     std::optional<std::string> openModel(const AssetSpec& source);
-    void openCharacter(CharacterPtr character, std::string sourceLabel);
+    // model: the MODEL it was loaded from, which a saved scene file names (empty: unknown).
+    void openCharacter(CharacterPtr character, std::string sourceLabel, std::string model = {});
     // Loading a pose is an edit (undoable) that also makes the file the instance's saved pose.
     std::optional<std::string> loadPose(int instance, const std::string& path);
     // Saving is not an edit: the pose becomes the saved one.
@@ -102,6 +105,7 @@ public:
         std::vector<InstanceLayout> savedLayout;  // one per instance, as opened or saved
     };
     Instance& instanceForEdit(int i) { return state_.scene.instances.at(i); }
+    SceneSettings& settingsForEdit() { return state_.scene.settings; }  // camera, light, floor
     InstanceRecord& recordForEdit(int i) { return state_.records.at(i); }
     void insertInstance(int at, Instance instance, InstanceRecord record);
     std::pair<Instance, InstanceRecord> removeInstance(int at);
@@ -110,6 +114,9 @@ public:
     void swapState(State& other);
     // A state for a new scene: one instance per character, everything saved.
     static State freshState(std::vector<CharacterPtr> characters, std::string sourceLabel);
+    // A state for a scene as given, everything saved: each pose its instance's saved pose,
+    // its pose file (InstanceSource::pose) the instance's pose path.
+    static State sceneState(Scene scene, std::string sourceLabel);
 
 private:
     State state_;
