@@ -11,41 +11,60 @@ namespace marionette {
 
 namespace {
 
-// A value to print: a scalar already in JSON text, or an object or array of values.
+// A value to print: a scalar already in JSON text, or an object (keys with values) or an
+// array (values) of values. Keys and values apart: a value holding pairs of itself is not
+// allowed while it is incomplete.
 struct Value {
-    enum Kind { Scalar, Object, Array } kind = Scalar;
-    std::string text;                                   // Scalar
-    std::vector<std::pair<std::string, Value>> members;  // Object
-    std::vector<Value> items;                           // Array
+    enum Kind { Scalar, Object, Array };
+    Kind kind = Scalar;
+    std::string text;               // Scalar
+    std::vector<std::string> keys;  // Object: one per child
+    std::vector<Value> children;    // Object, Array
 
-    static Value object() { return {Object, {}, {}, {}}; }
-    static Value array() { return {Array, {}, {}, {}}; }
-    Value& add(const std::string& key, Value v) { return members.emplace_back(key, std::move(v)).second; }
+    static Value scalar(std::string text) {
+        Value v;
+        v.text = std::move(text);
+        return v;
+    }
+    static Value object() {
+        Value v;
+        v.kind = Object;
+        return v;
+    }
+    static Value array() {
+        Value v;
+        v.kind = Array;
+        return v;
+    }
+    Value& add(const std::string& key, Value v) {
+        keys.push_back(key);
+        children.push_back(std::move(v));
+        return children.back();
+    }
 };
 
 Value jsonString(const std::string& s) {
     try {
-        return {Value::Scalar, nlohmann::json(s).dump(), {}, {}};
+        return Value::scalar(nlohmann::json(s).dump());
     } catch (const nlohmann::json::type_error&) {
         throw std::runtime_error("scene file: " + s + ": cannot be written in JSON (not UTF-8)");
     }
 }
-Value jsonNumber(float x) { return {Value::Scalar, shortest(x), {}, {}}; }
-Value jsonBool(bool b) { return {Value::Scalar, b ? "true" : "false", {}, {}}; }
+Value jsonNumber(float x) { return Value::scalar(shortest(x)); }
+Value jsonBool(bool b) { return Value::scalar(b ? "true" : "false"); }
 Value jsonVec3(const Vec3& v) {
     Value a = Value::array();
-    for (int k = 0; k < 3; ++k) a.items.push_back(jsonNumber(v[k]));
+    for (int k = 0; k < 3; ++k) a.children.push_back(jsonNumber(v[k]));
     return a;
 }
 
 std::string oneLine(const Value& v) {
     if (v.kind == Value::Scalar) return v.text;
     std::string s(1, v.kind == Value::Object ? '{' : '[');
-    const std::size_t n = v.kind == Value::Object ? v.members.size() : v.items.size();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < v.children.size(); ++i) {
         if (i) s += ", ";
-        if (v.kind == Value::Object) s += jsonString(v.members[i].first).text + ": " + oneLine(v.members[i].second);
-        else s += oneLine(v.items[i]);
+        if (v.kind == Value::Object) s += jsonString(v.keys[i]).text + ": ";
+        s += oneLine(v.children[i]);
     }
     return s + (v.kind == Value::Object ? '}' : ']');
 }
@@ -61,16 +80,12 @@ void print(const Value& v, std::size_t indent, std::size_t column, std::string& 
     }
     const std::string inner(indent + 2, ' ');
     out += v.kind == Value::Object ? "{\n" : "[\n";
-    const std::size_t n = v.kind == Value::Object ? v.members.size() : v.items.size();
+    const std::size_t n = v.children.size();
     for (std::size_t i = 0; i < n; ++i) {
         out += inner;
-        if (v.kind == Value::Object) {
-            const std::string key = jsonString(v.members[i].first).text + ": ";
-            out += key;
-            print(v.members[i].second, indent + 2, inner.size() + key.size(), out);
-        } else {
-            print(v.items[i], indent + 2, inner.size(), out);
-        }
+        const std::string key = v.kind == Value::Object ? jsonString(v.keys[i]).text + ": " : "";
+        out += key;
+        print(v.children[i], indent + 2, inner.size() + key.size(), out);
         out += i + 1 < n ? ",\n" : "\n";
     }
     out += std::string(indent, ' ') + (v.kind == Value::Object ? '}' : ']');
@@ -118,26 +133,27 @@ std::string formatSceneFile(const SceneFile& scene) {
     }
     root.add("light", Value::object()).add("direction", jsonVec3(s.lightDirection));
     Value& instances = root.add("instances", Value::array());
-    for (const SceneFileInstance& i : scene.instances) instances.items.push_back(instanceValue(i));
+    for (const SceneFileInstance& i : scene.instances) instances.children.push_back(instanceValue(i));
 
     // The instances always one a line (or more): a scene reads as its list.
     std::string out = "{\n";
-    for (std::size_t m = 0; m < root.members.size(); ++m) {
-        const auto& [key, value] = root.members[m];
+    for (std::size_t m = 0; m < root.children.size(); ++m) {
+        const std::string& key = root.keys[m];
+        const Value& value = root.children[m];
         const std::string prefix = "  " + jsonString(key).text + ": ";
         out += prefix;
-        if (key == "instances" && !value.items.empty()) {
+        if (key == "instances" && !value.children.empty()) {
             out += "[\n";
-            for (std::size_t i = 0; i < value.items.size(); ++i) {
+            for (std::size_t i = 0; i < value.children.size(); ++i) {
                 out += "    ";
-                print(value.items[i], 4, 4, out);
-                out += i + 1 < value.items.size() ? ",\n" : "\n";
+                print(value.children[i], 4, 4, out);
+                out += i + 1 < value.children.size() ? ",\n" : "\n";
             }
             out += "  ]";
         } else {
             print(value, 2, prefix.size(), out);
         }
-        out += m + 1 < root.members.size() ? ",\n" : "\n";
+        out += m + 1 < root.children.size() ? ",\n" : "\n";
     }
     return out + "}\n";
 }
