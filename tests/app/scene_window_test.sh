@@ -76,6 +76,12 @@ shot hidden
 expect_changed "hiding buddy takes it out of the picture" before_hide hidden "$VIEW" 500
 press ctrl+z
 wait_for '^state outliner hugo,buddy$' && ok || bad "ctrl+z did not show buddy again"
+click check:own-color
+wait_for '^state undo Color buddy$' && ok || bad "Own color is not an edit: $(state undo)"
+shot colored
+expect_changed "a color of its own repaints buddy" before_hide colored "$VIEW" 500
+press ctrl+z
+wait_for '^state undo Rename rex to buddy$' && ok || bad "ctrl+z did not undo the color: $(state undo)"
 click button:duplicate
 wait_for '^state instances 3$' && ok || bad "Duplicate did not add an instance"
 wait_for '^state outliner hugo,buddy,buddy 2$' && ok || bad "the copy is not 'buddy 2': $(state outliner)"

@@ -1,6 +1,6 @@
 // The scene: an outliner of the instances (select, rename, hide, duplicate, delete, add
 // another model), the active instance's placement (number fields, and a move gizmo in the
-// view: drag an axis), its skinning method; the scene's key light (sliders, or alt+drag
+// view: drag an axis), its skinning method and color; the scene's key light (sliders, or alt+drag
 // in the view), its shadows (h) and reflection (m); File > Open scene and Save scene.
 // Every change is a document command, so every change can be undone.
 //
@@ -61,6 +61,31 @@ private:
     std::string label_;
     SceneSettings before_, after_;
     std::uint64_t gesture_;
+};
+
+// An instance's own color (or none: the material's), before and after; a drag in the
+// color picker is one edit.
+class InstanceColorCommand final : public Command {
+public:
+    InstanceColorCommand(const Document& document, int instance, std::optional<Vec3> after, std::uint64_t gesture)
+        : instance_(instance), before_(document.instance(instance).color), after_(after), gesture_(gesture),
+          name_(document.instance(instance).name) {}
+    std::string label() const override { return "Color " + name_; }
+    void apply(Document& document) override { document.instanceForEdit(instance_).color = after_; }
+    void revert(Document& document) override { document.instanceForEdit(instance_).color = before_; }
+    bool mergeWith(const Command& next) override {
+        const auto* other = dynamic_cast<const InstanceColorCommand*>(&next);
+        if (!other || gesture_ == 0 || other->gesture_ != gesture_ || other->instance_ != instance_) return false;
+        after_ = other->after_;
+        return true;
+    }
+    bool changesNothing() const override { return before_ == after_; }
+
+private:
+    int instance_;
+    std::optional<Vec3> before_, after_;
+    std::uint64_t gesture_;
+    std::string name_;
 };
 
 // The key light as two angles: where it comes from (azimuth about +Y, 0 from +Z) and how
@@ -311,6 +336,7 @@ private:
                                                           Document::sceneState(std::move(scene), path)));
         doc.sealHistory();
         scenePath_ = path;
+        reveal = true;
         ctx.view.methodOverride = nullptr;  // each instance's own method, as the file says
         ctx.view.showFloor = doc.scene().settings.floor;
         ctx.frameScene();
@@ -452,7 +478,39 @@ private:
         }
         if (ctx.view.methodOverride && ImGui::IsItemHovered())
             ImGui::SetTooltip("the view shows every instance with %s (Skinning menu)", ctx.view.methodOverride->label);
+        drawColor(ctx, i);
         ImGui::Checkbox("Move gizmo in the view (drag an axis)", &gizmoWanted_);
+    }
+
+    // Its own color over the material's, or the material's.
+    void drawColor(ToolContext& ctx, int i) {
+        Document& doc = ctx.document;
+        const std::optional<Vec3> color = doc.instance(i).color;
+        bool own = color.has_value();
+        if (ImGui::Checkbox("Own color", &own)) {
+            doc.sealHistory();
+            // A color of its own starts as a cool blue: told apart from the material at once.
+            doc.perform(std::make_unique<InstanceColorCommand>(doc, i, own ? std::optional<Vec3>(Vec3(0.55f, 0.65f, 0.85f))
+                                                                           : std::nullopt, 0));
+            doc.sealHistory();
+        }
+        ctx.probe.item("check:own-color");
+        if (!own) return;
+        ImGui::SameLine();
+        Vec3 c = *color;
+        // The picker is a popup of its own widgets: a change while the mouse is held down,
+        // from press to release, is one edit.
+        if (ImGui::ColorEdit3("##color", c.data(), ImGuiColorEditFlags_NoInputs)) {
+            if (!colorGesture_) {
+                doc.sealHistory();
+                colorGesture_ = doc.newGesture();
+            }
+            doc.perform(std::make_unique<InstanceColorCommand>(doc, i, c.cwiseMax(0.0f).cwiseMin(1.0f), colorGesture_));
+        }
+        if (colorGesture_ && !ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            colorGesture_ = 0;
+            doc.sealHistory();
+        }
     }
 
     void drawLight(ToolContext& ctx) {
@@ -597,6 +655,7 @@ private:
     int editedNameOf_ = -1;
     bool nameActive_ = false;
     std::uint64_t gesture_ = 0;
+    std::uint64_t colorGesture_ = 0;  // while the color picker is dragged
     bool gizmoWanted_ = true;
     std::optional<LightAngles> lightAngles_;  // as the sliders last set them
     Vec3 lightFor_ = Vec3::Zero();            // ... for this direction
