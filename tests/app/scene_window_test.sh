@@ -14,8 +14,12 @@ if [ -z "${VIEWER_TEST_UNDER_XVFB:-}" ]; then
     { bad "view of a bad scene"; cat "$tmp/err"; }
   echo "no-display checks: $pass passed, $fails failed"
   [ $fails -eq 0 ] || exit 1
+  # As under_xvfb, with the keyboard's autorepeat off (a ten-minute delay): on a loaded
+  # machine a key's release can come late, and a repeat would type an "a" after ctrl+a
+  # (seen: "a/tmp/.../saved.scene") or turn h back.
+  rm -rf "$tmp"
+  exec xvfb-run -a -s "-screen 0 1280x800x24 -ardelay 600000" env VIEWER_TEST_UNDER_XVFB=1 bash "$0" "$@"
 fi
-under_xvfb "$@"
 
 cat >"$tmp/two.scene" <<'JSON'
 { "camera": {"yaw": 10, "pitch": 20},
