@@ -210,38 +210,9 @@ private:
     std::string source_;
 };
 
-// Watches the parser: refuses repeated keys (JSON allows them, nlohmann keeps the last,
-// a user meant one of them) and nesting no scene needs.
-class ParseWatch {
+// Where the parser is: the containers open around the value being read.
+class ParsePosition {
 public:
-    explicit ParseWatch(const SceneReader& reader) : reader_(reader) {}
-
-    bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
-        using E = Json::parse_event_t;
-        if (depth > kMaxDepth) reader_.fail(pointer(), "nested deeper than " + std::to_string(kMaxDepth) + " levels");
-        switch (event) {
-            case E::object_start:
-            case E::array_start:
-                frames_.push_back({event == E::array_start, pointer(), 0, {}, {}});
-                break;
-            case E::key: {
-                Frame& f = frames_.back();
-                f.key = parsed.get<std::string>();
-                if (!f.keys.insert(f.key).second) reader_.fail(pointer(), "the key " + quotedText(f.key) + " is given twice");
-                break;
-            }
-            case E::object_end:
-            case E::array_end:
-                frames_.pop_back();
-                [[fallthrough]];
-            case E::value:
-                if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
-                break;
-        }
-        return true;
-    }
-
-private:
     struct Frame {
         bool array;
         std::string pointer;  // of the container itself
@@ -249,15 +220,53 @@ private:
         std::string key;      // objects: the member being read
         std::set<std::string> keys;
     };
+    std::vector<Frame> frames;
+
     // The pointer of the value being read.
     std::string pointer() const {
-        if (frames_.empty()) return "";
-        const Frame& f = frames_.back();
+        if (frames.empty()) return "";
+        const Frame& f = frames.back();
         return f.pointer + "/" + (f.array ? std::to_string(f.index) : pointerToken(f.key));
     }
+};
+
+// Watches the parser: refuses repeated keys (JSON allows them, nlohmann keeps the last,
+// a user meant one of them) and nesting no scene needs. It keeps its position outside
+// itself (nlohmann copies the callback), so an error the parser throws can say where.
+class ParseWatch {
+public:
+    ParseWatch(const SceneReader& reader, ParsePosition& at) : reader_(reader), at_(at) {}
+
+    bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        if (depth > kMaxDepth) reader_.fail(pointer(), "nested deeper than " + std::to_string(kMaxDepth) + " levels");
+        switch (event) {
+            case E::object_start:
+            case E::array_start:
+                at_.frames.push_back({event == E::array_start, pointer(), 0, {}, {}});
+                break;
+            case E::key: {
+                ParsePosition::Frame& f = at_.frames.back();
+                f.key = parsed.get<std::string>();
+                if (!f.keys.insert(f.key).second) reader_.fail(pointer(), "the key " + quotedText(f.key) + " is given twice");
+                break;
+            }
+            case E::object_end:
+            case E::array_end:
+                at_.frames.pop_back();
+                [[fallthrough]];
+            case E::value:
+                if (!at_.frames.empty() && at_.frames.back().array) ++at_.frames.back().index;
+                break;
+        }
+        return true;
+    }
+
+private:
+    std::string pointer() const { return at_.pointer(); }
 
     const SceneReader& reader_;
-    std::vector<Frame> frames_;
+    ParsePosition& at_;
 };
 
 // nlohmann's message without its "[json.exception...] parse error at line L, column C: ".
@@ -274,8 +283,12 @@ SceneFile parseSceneFile(std::string_view text, const std::string& source) {
     const SceneReader reader(source);
     if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) throw InputError(source, 0, "the file is empty");
     Json root;
+    ParsePosition at;
     try {
-        root = Json::parse(text.begin(), text.end(), ParseWatch(reader), true, false);
+        root = Json::parse(text.begin(), text.end(), ParseWatch(reader, at), true, false);
+    } catch (const Json::out_of_range&) {
+        // A number beyond a double (1e400): nlohmann gives up on it while it reads it.
+        reader.fail(at.pointer(), "the number is out of range");
     } catch (const Json::parse_error& e) {
         // e.byte counts from 1 and may point one past the end: the line it falls on.
         const std::size_t at = std::min<std::size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
