@@ -78,6 +78,7 @@ click visible:buddy
 wait_for '^state outliner hugo,buddy\(hidden\)$' && ok || bad "the checkbox did not hide buddy: $(state outliner)"
 shot hidden
 expect_changed "hiding buddy takes it out of the picture" before_hide hidden "$VIEW" 500
+[ -z "$(state gizmo-x)" ] && ok || bad "hidden buddy still has its move gizmo"
 press ctrl+z
 wait_for '^state outliner hugo,buddy$' && ok || bad "ctrl+z did not show buddy again"
 click check:own-color

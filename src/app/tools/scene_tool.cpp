@@ -567,9 +567,11 @@ private:
     }
 
     bool gizmoShown(const ToolContext& ctx) const {
-        // A scene of one character is posed, not arranged: no gizmo over it to catch a drag.
-        return gizmoWanted_ && open && !ctx.panes.empty() && ctx.document.instanceCount() > 1 &&
-               ctx.document.activeInstance() >= 0;
+        // A scene of one character is posed, not arranged: no gizmo over it to catch a drag;
+        // nor over a hidden instance, which would be dragged unseen.
+        const Document& doc = ctx.document;
+        return gizmoWanted_ && open && !ctx.panes.empty() && doc.instanceCount() > 1 && doc.activeInstance() >= 0 &&
+               doc.instance(doc.activeInstance()).visible;
     }
 
     // At the active instance's feet (the bottom center of its rest bounds), 70 window units long.
