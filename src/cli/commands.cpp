@@ -8,12 +8,18 @@ const Subcommand kSubcommands[] = {
     {"info", addInfoCommand},
     {"pose", addPoseCommand},
     {"joints", addJointsCommand},
+    {"retarget", addRetargetCommand},
+    {"ik", addIkCommand},
 #ifdef MARIONETTE_HAVE_RENDER
     {"render", addRenderCommand},
 #endif
     {"weights", addWeightsCommand},
     {"check", addCheckCommand},
+    {"convert", addConvertCommand},
     {"bench", addBenchCommand},
+    {"metrics", addMetricsCommand},
+    {"sweep", addSweepCommand},
+    {"meshik", addMeshIkCommand},
 #ifdef MARIONETTE_HAVE_VIEWER
     {"view", addViewerCommands},
 #endif

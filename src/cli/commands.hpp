@@ -19,9 +19,15 @@ std::span<const Subcommand> subcommands();
 void addInfoCommand(CLI::App& app);
 void addPoseCommand(CLI::App& app);
 void addJointsCommand(CLI::App& app);
+void addRetargetCommand(CLI::App& app);  // a clip onto another skeleton (retarget_command.cpp)
+void addIkCommand(CLI::App& app);     // inverse kinematics to a pose file (ik_command.cpp)
 void addBenchCommand(CLI::App& app);  // `bench skin`, `bench load` (bench_command.cpp)
 void addWeightsCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
+void addMetricsCommand(CLI::App& app);  // artifact metrics per method (metrics_command.cpp)
+void addSweepCommand(CLI::App& app);    // range-of-motion sweep plots (sweep_command.cpp)
+void addMeshIkCommand(CLI::App& app);  // mesh-based IK (meshik_command.cpp)
+void addConvertCommand(CLI::App& app);  // `convert IN OUT` (convert_command.cpp)
 #ifdef MARIONETTE_HAVE_RENDER
 void addRenderCommand(CLI::App& app);  // a picture, offscreen (render_command.cpp)
 void addBenchSceneCommand(CLI::App& bench);  // `bench scene`: frames of N instances (bench_scene_command.cpp)

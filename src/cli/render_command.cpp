@@ -1,13 +1,18 @@
-// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character (or of
-// several side by side, or of a scene file), drawn offscreen (EGL, Mesa's surfaceless
-// platform: no display needed) by the viewer's renderer.
+// `marionette render MODEL [--pose POSE | --anim FILE --time T] -o OUT.png`: a picture of a posed
+// character (or of several side by side, or of a scene file), drawn offscreen (EGL, Mesa's
+// surfaceless platform: no display needed) by the viewer's renderer. With a video name
+// (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays MODEL's clip instead (render_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/psd_option.hpp"
+#include "cli/render_video.hpp"
 #include "cli/scene_source.hpp"
+#include "core/anim/scene_player.hpp"
+#include "core/io/image_file.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -19,11 +24,14 @@ namespace marionette::cli {
 
 namespace {
 struct RenderArgs {
-    SceneSource source;  // MODEL [MORE...] or S.scene, --pose, --method, --shadows, --reflection
-    std::string output, size = "800x800", camera, target, colors = "plain", joint;
+    SceneSource source;  // MODEL [MORE...] or S.scene, --pose/--anim, --method, --shadows, --reflection
+    PsdOptions psd;
+    VideoOptions video;
+    std::string output, size = "800x800", camera, target, colors = "plain", joint, compare;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
-    bool compare = false, noLegend = false;
+    bool noLegend = false, noTextures = false;
+    std::string texture;
     int samples = 4, quality = 92;
 };
 
@@ -73,20 +81,76 @@ Vec3 parseTarget(const std::string& text) {
     return p;
 }
 
+// --compare's methods: 2 to 4 ids of the method table, comma-separated.
+std::vector<const SkinningMethod*> compareMethods(const std::string& list) {
+    std::vector<const SkinningMethod*> methods;
+    std::stringstream in(list);
+    std::string id;
+    while (std::getline(in, id, ',')) {
+        const SkinningMethod* m = findSkinningMethod(id);
+        if (!m) throw CLI::ValidationError("--compare", "'" + id + "' is not a skinning method (" + [] {
+            std::string ids;
+            for (const std::string& i : skinningMethodIds()) ids += (ids.empty() ? "" : ", ") + i;
+            return ids;
+        }() + ")");
+        methods.push_back(m);
+    }
+    if (methods.size() < 2 || methods.size() > 4)
+        throw CLI::ValidationError("--compare", "'" + list + "': give 2 to 4 methods, e.g. lbs,dqs,cor,mush");
+    return methods;
+}
+
+// The character with one material, the image at `path`, on every part (render --texture).
+CharacterPtr withTexture(const Character& c, const std::string& path) {
+    if (!c.mesh.hasUvs())
+        throw CLI::ValidationError("--texture", c.name + " has no texture coordinates (UVs) to put '" + path + "' on");
+    auto out = std::make_shared<Character>(c);
+    Material m;
+    m.name = path;
+    m.baseColorTexture = readImageFile(path);
+    out->materials = {m};
+    out->mesh.parts = {MeshPart{"all", 0, std::uint32_t(c.mesh.triangleCount()), 0}};
+    return out;
+}
+
 void run(const RenderArgs& args) {
     int width = 0, height = 0;
     parseSize(args.size, width, height);
-    if (!render::isSupportedImagePath(args.output))
-        throw CLI::ValidationError("--output", "'" + args.output + "': the image type comes from the extension: .png, .jpg or .jpeg");
+    const bool video = VideoOptions::isVideo(args.output);
+    if (!video && !render::isSupportedImagePath(args.output))
+        throw CLI::ValidationError("--output", "'" + args.output + "': the type comes from the extension: .png, .jpg or .jpeg, "
+                                   "or a video: .mp4, .gif, or numbered frames NAME%04d.png");
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
     AssetCache cache;
-    const Scene scene = args.source.load(cache);
+    Scene scene = args.source.load(cache);
     render::applySceneSettings(scene.settings, options);
     if (scene.empty() && (!args.joint.empty() || !args.select.empty()))
         throw CLI::ValidationError("--joint", "the scene has no instance to pick joints on");
+    const bool oneModel = scene.size() == 1 && !isSceneFile(args.source.model.model);
+    if (!oneModel && (!args.texture.empty() || args.psd.given() || video))
+        throw CLI::ValidationError(!args.texture.empty() ? "--texture" : args.psd.given() ? "--psd" : "--output",
+                                   "--texture, --psd and videos are for one MODEL, not for several or a scene file");
+    if (oneModel && !args.texture.empty()) {
+        // The same instance (pose, method), on a copy of its character with the image as its material.
+        Instance textured(withTexture(scene.instances[0].character(), args.texture), scene.instances[0].name);
+        textured.method = scene.instances[0].method;
+        textured.setPose(scene.instances[0].pose());
+        scene.instances[0] = std::move(textured);
+    }
+    if (video && args.source.pose.timeGiven())
+        throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
+    if (video) {
+        Instance& instance = scene.instances[0];
+        const Asset& asset = cache.asset(args.source.model.spec());
+        instance.animation = {args.source.pose.chooseClip(asset, instance.characterPtr()).clip, 0.0f, args.source.pose.loop};
+    }
+    if (oneModel) scene.instances[0].setCorrectives(args.psd.load(scene.instances[0].characterPtr()));
     const CharacterPtr character = scene.empty() ? nullptr : scene.instances[0].characterPtr();
+    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.source.pose.loop) : std::vector<float>{};
+    const std::vector<const SkinningMethod*> panes =
+        args.compare.empty() ? std::vector<const SkinningMethod*>{} : compareMethods(args.compare);
 
     if (!args.joint.empty()) {
         options.heatJoint = jointFromArgument(character->skeleton, args.joint, "--joint");
@@ -97,6 +161,7 @@ void run(const RenderArgs& args) {
     options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
     options.showFloor = options.showFloor && !args.noFloor;
+    options.showTextures = !args.noTextures;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
@@ -106,41 +171,41 @@ void run(const RenderArgs& args) {
 
     // Frame the rest pose and the pose together: the character stays where it would be
     // unposed, and a raised limb still fits.
-    const int views = args.compare ? 2 : 1;
+    const int views = panes.empty() ? 1 : static_cast<int>(panes.size());
     const render::Viewport first{0, 0, width / views, height};
     render::OrbitCamera camera = render::sceneCamera(scene, first.aspect());
+    // A video frames every pose it plays (the rest pose is never shown in it).
+    if (video) camera.frame(animationBounds(scene, frameTimes), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 
-    framebuffer.bind();
-    // --compare: the same pose under the first two methods of the table, side by side:
-    // LBS's candy-wrapper and lost volume next to DQS.
-    const auto methods = skinningMethods();
-    if (args.compare) {
-        for (int i = 0; i < 2; ++i) {
-            options.methodOverride = methods[i];
-            const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
+    const auto picture = [&] {
+        framebuffer.bind();
+        // --compare: the same pose and camera under 2 to 4 methods, side by side, each pane
+        // captioned (LBS's candy wrapper next to DQS, CoR, delta mush).
+        for (int i = 0; i < views; ++i) {
+            if (!panes.empty()) options.methodOverride = panes[i];
+            const int x0 = i * width / views, x1 = (i + 1) * width / views;
             renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
         }
-    } else {
-        renderer.draw(scene, camera, options, first);
-    }
-    render::Image image = framebuffer.read();
-    if (args.compare) {
+        render::Image image = framebuffer.read();
         const int margin = std::max(4, height / 60);
-        for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
-    }
-    // The legend goes beside the picture, in the background's darker color, never over the character.
-    // In the skeleton view only the joint spheres carry colors (their hues), so only the
-    // joint legends apply there.
-    const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-    if (!args.noLegend && colorsShown && character)
-        image = render::withLegend(
-            image,
-            render::colorModeInfo(options.colorMode)
-                .legend({*character, scene.instances[0].positions(), options.effectiveHeatJoint(0), options.meshColor}),
-            options.backgroundBottom);
-    render::writeImage(args.output, image, args.quality);
+        for (int i = 0; i < static_cast<int>(panes.size()); ++i)
+            render::drawCaption(image, i * width / views + margin, margin, panes[i]->shortLabel);
+        // The legend goes beside the picture, in the background's darker color, never over the character.
+        // In the skeleton view only the joint spheres carry colors (their hues), so only the
+        // joint legends apply there.
+        const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
+        if (!args.noLegend && colorsShown && character)
+            image = render::withLegend(
+                image,
+                render::colorModeInfo(options.colorMode)
+                    .legend({*character, scene.instances[0].positions(), options.effectiveHeatJoint(0), options.meshColor}),
+                options.backgroundBottom);
+        return image;
+    };
+    if (video) return writeVideo(args.output, scene, frameTimes, args.video.fps, picture);
+    render::writeImage(args.output, picture(), args.quality);
 }
 }  // namespace
 
@@ -149,7 +214,10 @@ void addRenderCommand(CLI::App& app) {
                                              "PNG or JPEG, offscreen (no display needed)");
     auto args = std::make_shared<RenderArgs>();
     args->source.add(*cmd);
-    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required();
+    args->video.add(*cmd);
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
+        ->required();
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
     cmd->add_flag("--with-skeleton", args->withSkeleton, "Draw the skeleton over the mesh");
@@ -160,7 +228,15 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
-    cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
+    cmd->add_flag("--no-textures", args->noTextures, "Draw every mesh in the plain clay color: no materials, no textures");
+    cmd->add_option("--texture", args->texture, "An image (PNG, JPEG, ...) to put on the character instead of its materials "
+                                                "(it needs texture coordinates)");
+    cmd->add_option("--compare", args->compare,
+                    "Methods side by side, 2 to 4 panes with the same pose and camera, each labeled: a comma list "
+                    "(e.g. lbs,dqs,cor,mush; alone: lbs,dqs)")
+        ->expected(0, 1)
+        ->default_str("lbs,dqs");
+    args->psd.add(*cmd);
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
     std::string colorsHelp = "Mesh colors:";
     for (const auto& m : render::colorModes()) colorsHelp += std::string(" ") + m.id + " (" + m.help + ");";

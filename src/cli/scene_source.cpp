@@ -50,11 +50,12 @@ Scene SceneSource::load(AssetCache& cache) const {
         scene = loadScene(model.model, cache);
     } else {
         const AssetSpec first = model.spec();
-        const CharacterPtr character = cache.character(first);
+        const Asset& asset = cache.asset(first);
+        const CharacterPtr character = pickCharacter(asset, first);
         printWarnings(*character);
         Instance& instance = scene.instances.emplace_back(character);
         instance.source.model = first.model;
-        instance.setPose(pose.resolve(*character));
+        instance.setPose(pose.resolve(asset, character));
         if (pose.given()) {
             instance.source.pose = pose.pose;
             instance.source.poseRevision = instance.poseRevision();
@@ -78,6 +79,14 @@ Scene SceneSource::load(AssetCache& cache) const {
     if (noReflection) s.reflection = false;
     if (!light.empty()) s.lightDirection = parseDirection(light);
     return scene;
+}
+
+ClipPtr SceneSource::clip(AssetCache& cache) const {
+    if (isSceneFile(model.model)) return nullptr;
+    const AssetSpec first = model.spec();
+    const Asset& asset = cache.asset(first);
+    if (pose.animated()) return pose.chooseClip(asset, pickCharacter(asset, first)).clip;
+    return asset.clips.empty() ? nullptr : asset.clips.front();
 }
 
 std::string SceneSource::describe() const {

@@ -34,6 +34,10 @@ struct SceneSource {
     // --method sets every instance's method when given. Throws CLI::ValidationError for
     // options that do not fit a scene file (--pose, more MODELs, course-file options).
     Scene load(AssetCache& cache) const;
+    // The clip the first MODEL plays: --anim/--clip's (retargeted onto it), else MODEL's own
+    // first (a BVH's motion), else null; a scene file's instances play none. Throws as
+    // PoseOptions::chooseClip.
+    ClipPtr clip(AssetCache& cache) const;
     // For titles and messages: "s.scene", "data/Model1", "data/Model1 and 2 more".
     std::string describe() const;
 

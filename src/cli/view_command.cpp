@@ -42,6 +42,9 @@ void runView(const ViewArgs& args) {
     source.pose.pose.clear();
     AssetCache cache;
     Scene scene = source.load(cache);
+    // What it plays: --anim (or --clip) if given, else MODEL's own motion (a BVH's), if any.
+    options.clip = source.clip(cache);
+    options.time = source.pose.time;
     try {
         app::runViewer(std::move(scene), options);
     } catch (const app::NoDisplayError& e) {

@@ -2,13 +2,8 @@
 # once found a bug (regressions/<reader>/), the seeds (fuzz/corpus/<reader>/) and the
 # course's sample files all go through the same LLVMFuzzerTestOneInput as under libFuzzer.
 set(fuzz_dir ${PROJECT_SOURCE_DIR}/fuzz)
-set(skel_ext skel)
-set(obj_ext obj)
-set(attach_ext attach)
-set(pose_ext pose)
-set(character_ext none)
-set(scene_ext scene)
-foreach(reader skel obj attach pose character scene)
+include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
+foreach(reader IN LISTS MARIONETTE_FUZZ_READERS)
   add_executable(fuzz_replay_${reader} replay_main.cpp ${fuzz_dir}/fuzz_${reader}.cpp)
   target_include_directories(fuzz_replay_${reader} PRIVATE ${fuzz_dir})
   target_link_libraries(fuzz_replay_${reader} PRIVATE marionette_core)

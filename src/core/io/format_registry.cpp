@@ -5,8 +5,12 @@
 #include <cctype>
 #include <filesystem>
 
+#include "core/io/assimp/assimp_format.hpp"
 #include "core/io/builtin_format.hpp"
+#include "core/io/bvh/bvh_format.hpp"
 #include "core/io/course/course_format.hpp"
+#include "core/io/keys/keys_format.hpp"
+#include "core/io/gltf/gltf_format.hpp"
 #include "core/io/obj/obj_format.hpp"
 
 namespace marionette {
@@ -16,10 +20,17 @@ namespace {
 const AssetFormat kFormats[] = {
     builtinFormat(),
     courseFormat(),
+    keysFormat(),
+    bvhFormat(),
+    gltfFormat(),
+    assimpFormat(),
 };
 
 const AssetWriter kWriters[] = {
     objRestMeshWriter(),
+    keysWriter(),
+    gltfWriter(),
+    courseWriter(),
 };
 
 }  // namespace

@@ -10,6 +10,8 @@
 
 #include <cstdint>
 #include <optional>
+#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,8 @@
 #include "core/skinning/skinning_method.hpp"
 
 namespace marionette {
+
+class PoseSpaceDeformer;  // core/psd/pose_space_deformer.hpp
 
 // What animates an instance, if anything: its clip, sampled at (scene time - timeOffset)
 // into its pose by whoever plays the scene (the viewer's timeline, `render` to video).
@@ -56,15 +60,22 @@ public:
     // The assignment's setJointTransform: sets joint j's rotation to R = Rz(rz)*Ry(ry)*Rx(rx)
     // on top of its rest rotation; its translation and scale stay.
     void setJointTransform(int joint, float rx, float ry, float rz);
-    // Changes with every change of the pose: a cheap way to tell whether it moved.
+    // Changes with every change of the pose (or of the correctives): a cheap way to tell
+    // whether the skinned mesh moved.
     std::uint64_t poseRevision() const { return revision_; }
+
+    // Pose-space correctives (core/psd), applied on top of whichever method skins: the
+    // rest mesh is corrected for the pose first. Null: none.
+    const std::shared_ptr<const PoseSpaceDeformer>& correctives() const { return correctives_; }
+    void setCorrectives(std::shared_ptr<const PoseSpaceDeformer> correctives);
 
     // Joint-to-world T_j in the character's space (placement not applied).
     const AffineList& jointWorld() const;
     // M_j = T_j * B_j^-1.
     const AffineList& skinTransforms() const;
     // The skinned vertices (character space, rest mesh order) under `method`, or under
-    // another method (cached apart, for split views).
+    // another method (cached apart, for split views). The reference stays valid for the
+    // instance's life (its contents follow the pose).
     const std::vector<Vec3>& positions() const { return positions(*method); }
     const std::vector<Vec3>& positions(const SkinningMethod& m) const;
     // Unit smooth-shading normals: the rest normals skinned by the method.
@@ -88,13 +99,14 @@ private:
     Skinned& skinned(const SkinningMethod& m, bool withNormals) const;
 
     CharacterPtr character_;
+    std::shared_ptr<const PoseSpaceDeformer> correctives_;
     Pose pose_;
     std::uint64_t revision_ = 1;
 
     mutable std::uint64_t fkRevision_ = 0;
     mutable int fkRuns_ = 0;
     mutable AffineList world_, skin_;
-    mutable std::vector<Skinned> skinned_;
+    mutable std::deque<Skinned> skinned_;  // a deque: what positions(m) returned stays valid as methods are added
     mutable std::uint64_t faceRevision_ = 0;
     mutable const SkinningMethod* faceMethod_ = nullptr;
     mutable std::vector<Vec3> faceNormals_;

@@ -5,4 +5,6 @@ target_sources(marionette_core PRIVATE
   scene/instance.cpp
   scene/scene_bounds.cpp
   scene/scene_layout.cpp
+  scene/triangle_bvh.cpp
+  scene/picking.cpp
 )
