@@ -28,6 +28,7 @@ const std::vector<std::string>& modelExtensions() {
 }
 const std::vector<std::string> kPoseExtensions = {".pose", ".txt"};
 const std::vector<std::string> kImageExtensions = {".png", ".jpg", ".jpeg"};
+const std::vector<std::string> kSceneExtensions = {".scene"};
 const std::vector<std::string> kKeysExtensions = {".keys"};
 // Motion: every registered format but the course's (whose files hold no clips).
 const std::vector<std::string>& motionExtensions() {
@@ -66,6 +67,9 @@ const char* FileDialog::title() const {
         case FileDialogPurpose::LoadPose: return "Load pose";
         case FileDialogPurpose::SavePose: return "Save pose";
         case FileDialogPurpose::SaveBitmap: return "Save bitmap file";
+        case FileDialogPurpose::AddModel: return "Add a model to the scene";
+        case FileDialogPurpose::OpenScene: return "Open scene";
+        case FileDialogPurpose::SaveScene: return "Save scene";
         case FileDialogPurpose::LoadKeys: return "Load keyframes";
         case FileDialogPurpose::SaveKeys: return "Save keyframes";
         case FileDialogPurpose::ApplyMotion: return "Apply motion";
@@ -75,11 +79,14 @@ const char* FileDialog::title() const {
 
 const std::vector<std::string>& FileDialog::extensions() const {
     switch (purpose_) {
-        case FileDialogPurpose::OpenModel: return modelExtensions();
+        case FileDialogPurpose::OpenModel:
+        case FileDialogPurpose::AddModel: return modelExtensions();
         case FileDialogPurpose::SaveBitmap: return kImageExtensions;
         case FileDialogPurpose::LoadKeys:
         case FileDialogPurpose::SaveKeys: return kKeysExtensions;
         case FileDialogPurpose::ApplyMotion: return motionExtensions();
+        case FileDialogPurpose::OpenScene:
+        case FileDialogPurpose::SaveScene: return kSceneExtensions;
         default: return kPoseExtensions;
     }
 }
@@ -106,12 +113,14 @@ std::optional<std::string> FileDialog::draw(UiProbe* probe) {
         popupShown_ = false;
         return std::nullopt;
     }
-    if (purpose_ == FileDialogPurpose::OpenModel)
+    if (purpose_ == FileDialogPurpose::OpenModel || purpose_ == FileDialogPurpose::AddModel)
         ImGui::TextWrapped("A .skel file or a prefix P (reads P.skel, P.obj, P.attach), a glTF, FBX or Collada file (.glb, .gltf, .fbx, .dae, ...), or a built-in name.");
     else if (purpose_ == FileDialogPurpose::SaveBitmap)
         ImGui::TextWrapped("The 3D view as PNG or JPEG, chosen by the extension (.png, .jpg).");
     else if (purpose_ == FileDialogPurpose::ApplyMotion)
         ImGui::TextWrapped("A file's first clip (BVH, glTF, .keys ...), retargeted onto the character by joint names.");
+    else if (purpose_ == FileDialogPurpose::SaveScene)
+        ImGui::TextWrapped("A .scene file; edited poses are saved beside it (NAME.INSTANCE.pose).");
     ImGui::TextDisabled("%s", listing_.directory.c_str());
 
     // The footer holds the message (wrapped at word boundaries, however long), the path and

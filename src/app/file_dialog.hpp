@@ -17,7 +17,7 @@ class UiProbe;
 
 namespace marionette::app {
 
-enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap, LoadKeys, SaveKeys, ApplyMotion };
+enum class FileDialogPurpose { OpenModel, LoadPose, SavePose, SaveBitmap, LoadKeys, SaveKeys, ApplyMotion, AddModel, OpenScene, SaveScene };
 
 class FileDialog {
 public:
@@ -44,7 +44,7 @@ private:
     FileDialogPurpose purpose_ = FileDialogPurpose::OpenModel;
     bool saving() const {
         return purpose_ == FileDialogPurpose::SavePose || purpose_ == FileDialogPurpose::SaveBitmap ||
-               purpose_ == FileDialogPurpose::SaveKeys;
+               purpose_ == FileDialogPurpose::SaveKeys || purpose_ == FileDialogPurpose::SaveScene;
     }
 
     std::string path_;  // what the field holds

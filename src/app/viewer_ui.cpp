@@ -375,6 +375,9 @@ void ViewerApp::onFileChosen(const std::string& path) {
             }
             pendingBitmap_ = path;  // written from the next frame, without the panels over it
             break;
+        case FileDialogPurpose::AddModel:
+        case FileDialogPurpose::OpenScene:
+        case FileDialogPurpose::SaveScene: break;  // the Scene tool's own dialog (scene_tool.cpp)
         case FileDialogPurpose::LoadKeys:
         case FileDialogPurpose::SaveKeys:
         case FileDialogPurpose::ApplyMotion: break;  // the timeline's own dialog

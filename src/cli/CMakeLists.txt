@@ -2,6 +2,7 @@
 add_library(marionette_cli_commands STATIC
   commands.cpp
   model_options.cpp
+  scene_source.cpp
   pose_options.cpp
   info_command.cpp
   pose_command.cpp
@@ -31,7 +32,7 @@ target_link_libraries(marionette PRIVATE marionette_cli_commands)
 
 # The renderer (src/render), when it is built: `marionette render`.
 if(TARGET marionette_render)
-  target_sources(marionette_cli_commands PRIVATE render_command.cpp render_video.cpp)
+  target_sources(marionette_cli_commands PRIVATE render_command.cpp render_video.cpp bench_scene_command.cpp)
   target_link_libraries(marionette_cli_commands PUBLIC marionette_render marionette_video)
   target_compile_definitions(marionette_cli_commands PUBLIC MARIONETTE_HAVE_RENDER)
 endif()

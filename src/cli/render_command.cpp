@@ -1,7 +1,7 @@
 // `marionette render MODEL [--pose POSE | --anim FILE --time T] -o OUT.png`: a picture of a posed
-// character, drawn offscreen (EGL, Mesa's surfaceless platform: no display needed) by the
-// viewer's renderer. With a video name (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays the clip
-// instead (render_video.hpp).
+// character (or of several side by side, or of a scene file), drawn offscreen (EGL, Mesa's
+// surfaceless platform: no display needed) by the viewer's renderer. With a video name
+// (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays MODEL's clip instead (render_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -10,6 +10,7 @@
 #include "cli/model_options.hpp"
 #include "cli/psd_option.hpp"
 #include "cli/render_video.hpp"
+#include "cli/scene_source.hpp"
 #include "core/anim/scene_player.hpp"
 #include "core/io/image_file.hpp"
 #include "core/scene/scene_bounds.hpp"
@@ -17,16 +18,16 @@
 #include "render/legend_image.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/renderer.hpp"
+#include "render/scene_view.hpp"
 
 namespace marionette::cli {
 
 namespace {
 struct RenderArgs {
-    ModelOptions model;
-    PoseOptions pose;
+    SceneSource source;  // MODEL [MORE...] or S.scene, --pose/--anim, --method, --shadows, --reflection
     PsdOptions psd;
     VideoOptions video;
-    std::string output, size = "800x800", camera, target, colors = "plain", joint, method, compare;
+    std::string output, size = "800x800", camera, target, colors = "plain", joint, compare;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
     bool noLegend = false, noTextures = false;
@@ -122,19 +123,32 @@ void run(const RenderArgs& args) {
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
-    const Asset asset = args.model.loadAsset();
-    CharacterPtr character = pickCharacter(asset, args.model.spec());
-    if (!args.texture.empty()) character = withTexture(*character, args.texture);
-    printWarnings(*character);
-    Scene scene;
-    Instance& instance = scene.instances.emplace_back(character);
-    instance.method = &methodFromId(args.method);
-    if (video && args.pose.timeGiven())
+    AssetCache cache;
+    Scene scene = args.source.load(cache);
+    render::applySceneSettings(scene.settings, options);
+    if (scene.empty() && (!args.joint.empty() || !args.select.empty()))
+        throw CLI::ValidationError("--joint", "the scene has no instance to pick joints on");
+    const bool oneModel = scene.size() == 1 && !isSceneFile(args.source.model.model);
+    if (!oneModel && (!args.texture.empty() || args.psd.given() || video))
+        throw CLI::ValidationError(!args.texture.empty() ? "--texture" : args.psd.given() ? "--psd" : "--output",
+                                   "--texture, --psd and videos are for one MODEL, not for several or a scene file");
+    if (oneModel && !args.texture.empty()) {
+        // The same instance (pose, method), on a copy of its character with the image as its material.
+        Instance textured(withTexture(scene.instances[0].character(), args.texture), scene.instances[0].name);
+        textured.method = scene.instances[0].method;
+        textured.setPose(scene.instances[0].pose());
+        scene.instances[0] = std::move(textured);
+    }
+    if (video && args.source.pose.timeGiven())
         throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
-    if (video) instance.animation = {args.pose.chooseClip(asset, character).clip, 0.0f, args.pose.loop};
-    else instance.setPose(args.pose.resolve(asset, character));
-    instance.setCorrectives(args.psd.load(character));
-    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.pose.loop) : std::vector<float>{};
+    if (video) {
+        Instance& instance = scene.instances[0];
+        const Asset& asset = cache.asset(args.source.model.spec());
+        instance.animation = {args.source.pose.chooseClip(asset, instance.characterPtr()).clip, 0.0f, args.source.pose.loop};
+    }
+    if (oneModel) scene.instances[0].setCorrectives(args.psd.load(scene.instances[0].characterPtr()));
+    const CharacterPtr character = scene.empty() ? nullptr : scene.instances[0].characterPtr();
+    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.source.pose.loop) : std::vector<float>{};
     const std::vector<const SkinningMethod*> panes =
         args.compare.empty() ? std::vector<const SkinningMethod*>{} : compareMethods(args.compare);
 
@@ -146,7 +160,7 @@ void run(const RenderArgs& args) {
     options.showMesh = !args.skeleton;
     options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
-    options.showFloor = !args.noFloor;
+    options.showFloor = options.showFloor && !args.noFloor;
     options.showTextures = !args.noTextures;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
@@ -159,11 +173,9 @@ void run(const RenderArgs& args) {
     // unposed, and a raised limb still fits.
     const int views = panes.empty() ? 1 : static_cast<int>(panes.size());
     const render::Viewport first{0, 0, width / views, height};
-    render::OrbitCamera camera;
-    camera.yaw = 0.35f;
-    camera.pitch = 0.15f;
+    render::OrbitCamera camera = render::sceneCamera(scene, first.aspect());
     // A video frames every pose it plays (the rest pose is never shown in it).
-    camera.frame(video ? animationBounds(scene, frameTimes) : merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
+    if (video) camera.frame(animationBounds(scene, frameTimes), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) camera.target = parseTarget(args.target);
 
@@ -184,11 +196,11 @@ void run(const RenderArgs& args) {
         // In the skeleton view only the joint spheres carry colors (their hues), so only the
         // joint legends apply there.
         const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-        if (!args.noLegend && colorsShown)
+        if (!args.noLegend && colorsShown && character)
             image = render::withLegend(
                 image,
                 render::colorModeInfo(options.colorMode)
-                    .legend({*character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor}),
+                    .legend({*character, scene.instances[0].positions(), options.effectiveHeatJoint(0), options.meshColor}),
                 options.backgroundBottom);
         return image;
     };
@@ -198,10 +210,10 @@ void run(const RenderArgs& args) {
 }  // namespace
 
 void addRenderCommand(CLI::App& app) {
-    auto* cmd = app.add_subcommand("render", "Render a posed character to a PNG or JPEG, offscreen (no display needed)");
+    auto* cmd = app.add_subcommand("render", "Render a posed character, several side by side, or a scene file (.scene) to a "
+                                             "PNG or JPEG, offscreen (no display needed)");
     auto args = std::make_shared<RenderArgs>();
-    args->model.add(*cmd);
-    args->pose.add(*cmd);
+    args->source.add(*cmd);
     args->video.add(*cmd);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
@@ -219,7 +231,6 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--no-textures", args->noTextures, "Draw every mesh in the plain clay color: no materials, no textures");
     cmd->add_option("--texture", args->texture, "An image (PNG, JPEG, ...) to put on the character instead of its materials "
                                                 "(it needs texture coordinates)");
-    addMethodOption(*cmd, args->method);
     cmd->add_option("--compare", args->compare,
                     "Methods side by side, 2 to 4 panes with the same pose and camera, each labeled: a comma list "
                     "(e.g. lbs,dqs,cor,mush; alone: lbs,dqs)")

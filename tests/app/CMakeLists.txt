@@ -45,3 +45,7 @@ set_tests_properties(meshik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
 # The Pose tool's window test: picking, an IK drag of the hand, Ctrl+Z, a pinned foot.
 marionette_add_shell_test(ik_window ${CMAKE_CURRENT_SOURCE_DIR}/ik_window_test.sh)
 set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The Scene tool (outliner, light, shadows, reflection, scene files) in the real window.
+marionette_add_shell_test(scene_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_window_test.sh)
+set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

@@ -37,12 +37,30 @@ Document::State Document::freshState(std::vector<CharacterPtr> characters, std::
     return s;
 }
 
+Document::State Document::sceneState(Scene scene, std::string sourceLabel) {
+    State s;
+    for (const Instance& instance : scene.instances) {
+        s.records.push_back({instance.pose(), instance.source.pose, instance.animation.clip});
+        s.savedLayout.push_back(layoutOf(instance));
+    }
+    s.scene = std::move(scene);
+    s.selection.reset(s.scene.size());
+    s.sourceLabel = std::move(sourceLabel);
+    return s;
+}
+
 Document::Document(CharacterPtr character, std::string sourceLabel, ClipPtr clip)
     : state_(freshState({std::move(character)}, std::move(sourceLabel))) {
     if (!clip) return;
     state_.scene.instances[0].animation.clip = clip;
     state_.records[0].savedClip = std::move(clip);
     resample();
+}
+
+Document::Document(Scene scene, std::string sourceLabel)
+    : state_(sceneState(std::move(scene), std::move(sourceLabel))) {
+    for (const Instance& i : state_.scene.instances)
+        if (i.animation.clip) return resample();
 }
 
 int Document::activeInstance() const {
@@ -112,13 +130,14 @@ std::optional<std::string> Document::openModel(const AssetSpec& source) {
     } catch (const std::exception& e) {
         return std::string(e.what());
     }
-    openCharacter(std::move(loaded), source.describe(), std::move(clip));
+    openCharacter(std::move(loaded), source.describe(), source.model, std::move(clip));
     return std::nullopt;
 }
 
-void Document::openCharacter(CharacterPtr character, std::string sourceLabel, ClipPtr clip) {
+void Document::openCharacter(CharacterPtr character, std::string sourceLabel, std::string model, ClipPtr clip) {
     const std::string label = "Open " + character->name;
     State fresh = freshState({std::move(character)}, std::move(sourceLabel));
+    fresh.scene.instances[0].source.model = std::move(model);  // what a saved scene names
     if (clip) {
         fresh.scene.instances[0].animation.clip = clip;
         fresh.records[0].savedClip = clip;

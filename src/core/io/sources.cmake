@@ -25,6 +25,17 @@ target_sources(marionette_core PRIVATE
   io/mapped_file.cpp
   io/rest_binding.cpp
 )
+
+# Scene files (.scene, JSON): several placed characters, camera, light, floor. The cache
+# loads each model once for every instance that names it.
+find_package(nlohmann_json 3 REQUIRED)
+target_sources(marionette_core PRIVATE
+  io/asset_cache.cpp
+  io/scene/scene_file_reader.cpp
+  io/scene/scene_file_writer.cpp
+  io/scene/scene_loader.cpp
+)
+target_link_libraries(marionette_core PRIVATE nlohmann_json::nlohmann_json)
 # Images for textures (stb_image), in the core: no GL needed to read them.
 pkg_check_modules(CORE_STB REQUIRED IMPORTED_TARGET stb)
 target_link_libraries(marionette_core PRIVATE PkgConfig::CORE_STB)
