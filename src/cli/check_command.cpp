@@ -49,7 +49,7 @@ void addCheckCommand(CLI::App& app) {
                                             "tearing duplicates. Exit 2 when something serious is found");
     auto a = std::make_shared<CheckArgs>();
     a->model.add(*cmd);
-    cmd->add_option("--max-influences,-k", a->rig.maxInfluences, "Warn about vertices with more influences than this")
+    cmd->add_option("--max-influences,-k", a->rig.maxInfluences, "Warn about vertices with more influences than this (the limit `weights` keeps to, by default)")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--sum-tolerance", a->rig.sumTolerance, "How far from 1 a weight row may sum")

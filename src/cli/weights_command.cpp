@@ -62,31 +62,30 @@ void run(const WeightsArgs& a) {
     ProgressBar bar(a.progress);
     BoneHeatOptions options = a.heat;
     options.progress = [&bar](float f) { bar.update(f); };
+    // The .attach format has columns for file joints 1..N-1 only: file joint 0, whichever
+    // joint that is, cannot be written, so it must get no weight before rows are normalized.
+    options.unweightedJoint = 0;
     const auto start = std::chrono::steady_clock::now();
     BoneHeatResult result = computeBoneHeatWeights(in->skeleton, in->mesh, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.update(1.0f);
-
-    // The .attach format has no column for the root: its weight would be lost silently.
-    const auto root = static_cast<std::uint32_t>(in->skeleton.root());
-    int rootWeighted = 0;
-    for (int v = 0; v < result.weights.vertexCount(); ++v) rootWeighted += result.weights.weight(v, root) > 0.0f;
     writeAttach(a.output, result.weights, in->skeleton.size());
 
     const SkinWeights& w = result.weights;
     std::printf("wrote %s: %d vertices, %d joints, up to %d influences per vertex, computed in %.3f s\n",
                 a.output.c_str(), w.vertexCount(), in->skeleton.size(), w.maxInfluences(), seconds);
     for (const auto& note : result.notes) std::printf("note: %s\n", note.c_str());
-    if (rootWeighted > 0)
-        std::fprintf(stderr,
-                     "warning: the root joint '%s' owns bones, so %d vertices have weight on it, but .attach has no "
-                     "column for the root: on load those rows are renormalized over the other joints (rows with only "
-                     "root weight are written as zeros and follow the root). Give the root a zero-length child "
-                     "joint, as the course files do, to keep them.\n",
-                     in->skeleton.joint(static_cast<int>(root)).name.c_str(), rootWeighted);
+    if (result.unweightedBones > 0) {
+        const Joint& first = in->skeleton.joint(0);
+        std::printf("note: file joint 0 ('%s'%s) has no column in .attach, so it gets no weight: the %d vertices "
+                    "nearest its bones follow the joints around them instead. To weight it, put a zero-length joint "
+                    "on the first line of the .skel, as the course files do.\n",
+                    first.name.c_str(), first.parent < 0 ? ", the root" : "", result.unweightedVertices);
+    }
     if (!a.compare.empty()) {
-        SkinWeights reference = readAttach(a.compare, in->skeleton.size(), in->mesh.vertexCount());
-        normalizeRows(reference, root);
+        SkinWeights reference = readAttach(a.compare, in->skeleton.size(), in->mesh.vertexCount(),
+                                             in->sources.skeleton, in->sources.mesh);
+        normalizeRows(reference, static_cast<std::uint32_t>(in->skeleton.root()));
         const WeightAgreement agreement = compareWeights(result.weights, reference);
         std::printf("compared with %s: dominant joint agrees at %.1f%% of vertices, mean row distance %.3f\n",
                     a.compare.c_str(), 100.0f * agreement.dominantJointAgreement, agreement.meanRowDistance);
@@ -100,7 +99,8 @@ void addWeightsCommand(CLI::App& app) {
     auto a = std::make_shared<WeightsArgs>();
     a->model.add(*cmd);
     cmd->add_option("-o,--output", a->output, "Output weights (.attach)")->required();
-    cmd->add_option("--max-influences", a->heat.maxInfluences, "Keep at most this many joints per vertex")
+    cmd->add_option("--max-influences,-k", a->heat.maxInfluences,
+                    "Keep at most this many joints per vertex (the limit `check` warns above, by default)")
         ->capture_default_str()
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--min-weight", a->heat.minWeight, "Drop smaller weights (rows are renormalized)")

@@ -41,6 +41,25 @@ TEST(BoneHeat, WeightsArePartitionOfUnityWithBoundedInfluences) {
     EXPECT_EQ(rigid.weights.maxInfluences(), 1);
 }
 
+// The .attach format has no column for file joint 0: `weights` asks for it to get no weight,
+// and the rows still sum to 1 over the other joints (not computed with it and then cut).
+TEST(BoneHeat, AJointLeftOutGetsNoWeightAndRowsStillSumToOne) {
+    const Arm arm = makeArm();
+    BoneHeatOptions o = noLeaves();
+    o.unweightedJoint = 0;  // the shoulder, which owns the upper arm
+    const BoneHeatResult r = computeBoneHeatWeights(arm.skeleton, arm.mesh, o);
+    expectPartitionOfUnity(r.weights, arm.mesh.vertexCount());
+    for (int v = 0; v < arm.mesh.vertexCount(); ++v) ASSERT_EQ(r.weights.weight(v, 0), 0.0f) << "vertex " << v;
+    EXPECT_EQ(r.unweightedBones, 1);
+    // The upper arm's half of the tube lies nearest the shoulder's bone.
+    EXPECT_NEAR(r.unweightedVertices, arm.mesh.vertexCount() / 2, arm.mesh.vertexCount() / 10);
+    // Leaving out a joint that owns no bone (the wrist, a leaf here) changes nothing.
+    o.unweightedJoint = 2;
+    const BoneHeatResult same = computeBoneHeatWeights(arm.skeleton, arm.mesh, o);
+    EXPECT_EQ(same.unweightedBones, 0);
+    EXPECT_EQ(same.weights.weights, computeBoneHeatWeights(arm.skeleton, arm.mesh, noLeaves()).weights.weights);
+}
+
 TEST(BoneHeat, EachVertexFollowsTheBoneNearestIt) {
     // Bone 0-1 belongs to joint 0 (the shoulder), bone 1-2 to joint 1 (the elbow).
     const Arm arm = makeArm();

@@ -9,6 +9,6 @@ namespace marionette {
 // Replaces c.weights with bone heat weights for c.skeleton and c.mesh. The built-in tubes
 // overlap where limbs join the body, so some vertices inside another tube see no bone and get
 // their weights by diffusion; that is expected and not reported as a warning.
-void skinWithBoneHeat(Character& c, int maxInfluences = 4);
+void skinWithBoneHeat(Character& c, int maxInfluences = kDefaultMaxInfluences);
 
 }  // namespace marionette

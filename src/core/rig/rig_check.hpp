@@ -11,8 +11,9 @@
 //   - more than K influences per vertex (GPU skinning and most engines take 4);
 //   - joints no vertex follows (apart from the root, which .attach cannot weight, and
 //     leaves, which are usually end markers: those are notes);
-//   - bones parallel to z: the assignment draws a bone as a box turned from z onto the bone
-//     with the frame z x d, which is undefined for them;
+//   - bones nearly parallel to z (within 0.81 degrees): the assignment draws a bone as a box
+//     turned from z onto the bone with the frame z x d, which is unstable there and undefined
+//     on z itself;
 //   - degenerate triangles (repeated corners or no area): no normal, no shading.
 // Notes: zero-length bones (the course files use them on purpose), duplicate vertices that
 // share their weights (seams; harmless).
@@ -33,7 +34,7 @@ struct RigFinding {
 };
 
 struct RigCheckOptions {
-    int maxInfluences = 4;
+    int maxInfluences = kDefaultMaxInfluences;  // the policy `weights` writes (skin_weights.hpp)
     float sumTolerance = 1e-3f;  // the course files' rows sum to 0.9996..1.0003
 };
 

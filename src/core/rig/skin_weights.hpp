@@ -9,6 +9,13 @@
 
 namespace marionette {
 
+// The influence policy that `weights` writes and `check` holds rigs to: at most this many
+// joints per vertex. Four is what the interchange formats and engines hold per vertex (glTF's
+// JOINTS_0, most game engines' default skin) and what a GPU skins with one vec4 of joints; bone
+// heat's fifth and later weights are small (docs/weights.md), and the fast kernels pay for every
+// influence row a block carries. `--max-influences` sets it for both commands.
+constexpr int kDefaultMaxInfluences = 4;
+
 struct SkinWeights {
     std::vector<std::uint32_t> offsets{0};  // vertexCount() + 1 entries
     std::vector<std::uint32_t> joints;

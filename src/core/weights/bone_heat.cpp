@@ -2,6 +2,7 @@
 
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "core/weights/bone_segments.hpp"
@@ -48,6 +49,25 @@ SkinWeights allToJoint(int vertexCount, std::uint32_t joint) {
     return w;
 }
 
+// Removes the bones `joint` owns (none when joint < 0), counting them and the vertices that
+// lie nearer to one of them than to any other bone, so the caller can say what was lost.
+void leaveOutJoint(std::vector<BoneSegment>& bones, int joint, const std::vector<Vec3>& positions, BoneHeatResult& result) {
+    if (joint < 0) return;
+    const auto owned = [joint](const BoneSegment& b) { return b.owner == joint; };
+    result.unweightedBones = static_cast<int>(std::count_if(bones.begin(), bones.end(), owned));
+    if (result.unweightedBones == 0) return;
+    for (const Vec3& p : positions) {
+        float nearest = std::numeric_limits<float>::infinity();
+        bool theirs = false;
+        for (const BoneSegment& b : bones) {
+            const float d = squaredDistanceToSegment(p, b.a, b.b);
+            if (d < nearest) nearest = d, theirs = owned(b);
+        }
+        result.unweightedVertices += theirs;
+    }
+    bones.erase(std::remove_if(bones.begin(), bones.end(), owned), bones.end());
+}
+
 }  // namespace
 
 BoneHeatResult computeBoneHeatWeights(const Skeleton& skeleton, const Mesh& mesh, const BoneHeatOptions& options) {
@@ -56,10 +76,14 @@ BoneHeatResult computeBoneHeatWeights(const Skeleton& skeleton, const Mesh& mesh
     if (skeleton.empty()) throw std::invalid_argument("bone heat needs a skeleton with at least one joint");
     const auto root = static_cast<std::uint32_t>(skeleton.root());
 
-    const std::vector<BoneSegment> bones = boneSegments(skeleton, options.leafBoneFraction);
+    std::vector<BoneSegment> bones = boneSegments(skeleton, options.leafBoneFraction);
+    leaveOutJoint(bones, options.unweightedJoint, mesh.positions, result);
     if (bones.empty()) {
         result.weights = allToJoint(n, root);
-        result.notes.push_back("the skeleton has no bone of nonzero length: every vertex follows the root");
+        result.notes.push_back(result.unweightedBones > 0
+                                   ? "every bone belongs to joint " + std::to_string(options.unweightedJoint) +
+                                         ", which gets no weight: every vertex follows the root"
+                                   : "the skeleton has no bone of nonzero length: every vertex follows the root");
         return result;
     }
 

@@ -29,10 +29,15 @@ namespace marionette {
 struct BoneHeatOptions {
     float heatConstant = 1.0f;      // c in H_ii = c / d^2 (the paper uses 1)
     float minWeight = 1e-3f;        // smaller weights are dropped, then rows renormalized
-    int maxInfluences = 8;          // keep the largest ones
+    int maxInfluences = kDefaultMaxInfluences;  // keep the largest ones (skin_weights.hpp: the policy)
     // Length of a leaf joint's own bone, as a fraction of its incoming bone (0: leaves get no
     // weight). The course files give hands and feet to the leaf joints, so the default does too.
     float leafBoneFraction = 0.5f;
+    // A joint that must get no weight, or -1. The .attach format has no column for file
+    // joint 0 (whichever joint that is), so `weights` passes 0: that joint's bones give no
+    // heat, the vertices around them are weighted by the bones near them instead, and every
+    // row still sums to 1 over the joints the file can hold.
+    int unweightedJoint = -1;
     // Called with a fraction in [0, 1] as the work progresses; may be empty.
     std::function<void(float)> progress;
 };
@@ -40,6 +45,10 @@ struct BoneHeatOptions {
 struct BoneHeatResult {
     SkinWeights weights;                // normalized rows, one per vertex, joints in skeleton indices
     std::vector<std::string> notes;     // what was done about imperfect meshes, for the user
+    // What leaving out options.unweightedJoint cost: how many bones it owned, and how many
+    // vertices lie nearer to one of them than to any other bone (0 and 0 when it owned none).
+    int unweightedBones = 0;
+    int unweightedVertices = 0;
 };
 
 BoneHeatResult computeBoneHeatWeights(const Skeleton& skeleton, const Mesh& mesh, const BoneHeatOptions& options = {});

@@ -1,5 +1,6 @@
 #include "core/weights/weight_agreement.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <map>
@@ -14,6 +15,33 @@ int dominantJoint(const SkinWeights& w, int v) {
     return best;
 }
 
+namespace {
+
+float topWeight(const SkinWeights& w, int v) {
+    float top = 0.0f;
+    for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i) top = std::max(top, w.weights[i]);
+    return top;
+}
+
+bool isTop(float weight, float top) { return top > 0.0f && weight >= top * (1.0f - kTopWeightTie); }
+
+}  // namespace
+
+bool dominantJointsAgree(const SkinWeights& a, const SkinWeights& b, int v) {
+    const float topA = topWeight(a, v), topB = topWeight(b, v);
+    // Both rows' joints ascend (SkinWeights keeps them so): walk them together.
+    auto i = a.offsets[v], k = b.offsets[v];
+    while (i < a.offsets[v + 1] && k < b.offsets[v + 1]) {
+        if (a.joints[i] < b.joints[k]) ++i;
+        else if (b.joints[k] < a.joints[i]) ++k;
+        else {
+            if (isTop(a.weights[i], topA) && isTop(b.weights[k], topB)) return true;
+            ++i, ++k;
+        }
+    }
+    return false;
+}
+
 WeightAgreement compareWeights(const SkinWeights& a, const SkinWeights& b) {
     assert(a.vertexCount() == b.vertexCount());
     WeightAgreement r;
@@ -23,7 +51,7 @@ WeightAgreement compareWeights(const SkinWeights& a, const SkinWeights& b) {
     double distance = 0.0;
     std::map<std::uint32_t, float> diff;
     for (int v = 0; v < n; ++v) {
-        agree += dominantJoint(a, v) == dominantJoint(b, v);
+        agree += dominantJointsAgree(a, b, v);
         diff.clear();
         for (auto i = a.offsets[v]; i < a.offsets[v + 1]; ++i) diff[a.joints[i]] += a.weights[i];
         for (auto i = b.offsets[v]; i < b.offsets[v + 1]; ++i) diff[b.joints[i]] -= b.weights[i];
