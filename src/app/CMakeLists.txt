@@ -8,6 +8,7 @@ add_library(marionette_app_model STATIC
   key_bindings.cpp
   directory_listing.cpp
   auto_weights_job.cpp
+  slider_format.cpp
 )
 target_link_libraries(marionette_app_model PUBLIC marionette_core)
 

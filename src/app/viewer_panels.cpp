@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "app/slider_format.hpp"
 #include "app/viewer_app.hpp"
 #include "render/color_modes.hpp"
 
@@ -280,7 +281,7 @@ void ViewerApp::drawJointSection() {
         static const char* const kAxes[3] = {"X", "Y", "Z"};
         for (int axis = 0; axis < 3; ++axis) {
             ImGui::SetNextItemWidth(-20);
-            changed |= ImGui::SliderFloat(kAxes[axis], &e[axis], -kPi, kPi, "%.3f rad");
+            changed |= ImGui::SliderFloat(kAxes[axis], &e[axis], -kPi, kPi, angleSliderFormat(e[axis]));
             probe_.item("slider:" + s.joint(j).name + ":" + kAxes[axis]);
         }
         if (changed) doc_.setJointEuler(j, e);

@@ -7,6 +7,7 @@ marionette_add_gtest(app_tests
     key_bindings_test.cpp
     directory_listing_test.cpp
     auto_weights_job_test.cpp
+    slider_format_test.cpp
   LIBS marionette_app_model)
 
 # The window itself: needs Xvfb, xdotool and ImageMagick (scripts/install-deps.sh test).

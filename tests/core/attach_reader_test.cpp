@@ -38,13 +38,26 @@ TEST(AttachReader, NormalizationMakesRowsSumToOne) {
 }
 
 TEST(AttachReader, BadInputNamesFileAndLine) {
-    expectInputError([] { parseAttach("1 0\n1\n", "a.attach", 3, 2); }, 2, "expected 2 weights");
-    expectInputError([] { parseAttach("1 0 0\n", "a.attach", 3, 1); }, 1, "expected 2 weights");
+    expectInputError([] { parseAttach("1 0\n1\n", "a.attach", 3, 2); }, 2,
+                     "1 weight, but a row holds 2 (joints 1..2; file joint 0 has no column) for the 3 joints of the skeleton");
+    expectInputError([] { parseAttach("1 0 0\n", "a.attach", 3, 1); }, 1, "3 weights, but the skeleton has 3 joints, so a row holds 2");
     expectInputError([] { parseAttach("1 x\n", "a.attach", 3, 1); }, 1, "not a number");
     expectInputError([] { parseAttach("1 inf\n", "a.attach", 3, 1); }, 1, "not finite");
     expectInputError([] { parseAttach("1 0\n0 1\n", "a.attach", 3, 1); }, 2, "more weight rows");
-    expectInputError([] { parseAttach("1 0\n", "a.attach", 3, 2); }, 0, "1 weight rows, but the mesh has 2");
+    expectInputError([] { parseAttach("1 0\n", "a.attach", 3, 2); }, 0, "1 weight row, but the mesh has 2 vertices, one row each");
     expectInputError([] { parseAttach("", "a.attach", 3, 2); }, 0, "0 weight rows");
+}
+
+// Weights paired with another character's skeleton or mesh: the message names both files and
+// both counts, not just the .attach.
+TEST(AttachReader, AMismatchNamesBothFilesAndBothCounts) {
+    expectInputError([] { parseAttach("0.5 0.5\n0 1\n", "Other.attach", 4, 2, "Model.skel", "Model.obj"); }, 1,
+                     "2 weights, but Model.skel has 4 joints, so a row holds 3 (joints 1..3; file joint 0 has no column): "
+                     "are these weights for another skeleton?");
+    expectInputError([] { parseAttach("0 1\n", "Other.attach", 3, 2, "Model.skel", "Model.obj"); }, 0,
+                     "Other.attach: 1 weight row, but Model.obj has 2 vertices, one row each");
+    expectInputError([] { parseAttach("0 1\n1 0\n", "Other.attach", 3, 1, "Model.skel", "Model.obj"); }, 2,
+                     "more weight rows than the 1 vertices of Model.obj");
 }
 
 TEST(AttachReader, WriteThenReadGivesTheSameWeights) {

@@ -96,7 +96,7 @@ TEST(ReaderFastPath, AttachRowsReadTheSameEitherWay) {
 }
 
 TEST(ReaderFastPath, AttachErrorsStillNameTheLine) {
-    expectAttachError("0 0.5\n0 0.5 0.1\n", 3, 2, 2, "expected 2 weights");
+    expectAttachError("0 0.5\n0 0.5 0.1\n", 3, 2, 2, "3 weights, but a row holds 2");
     expectAttachError("0 0.5\n0 abc\n", 3, 2, 2, "is not a number");
     expectAttachError("0 0.5\n0 0.5\n0 1\n", 3, 2, 3, "more weight rows");
 }

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/weights/bone_heat.hpp"
 #include "test_meshes.hpp"
 
@@ -60,7 +62,7 @@ TEST(RigCheck, FindsRowsThatDoNotSumToOneAndNamesTheLine) {
     Character c = cleanArm();
     setRow(c.weights, 6, {{0, 0.5f}, {1, 0.3f}});
     const auto f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:7: 1 rows do not sum to 1"), 1);
+    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:7: 1 row does not sum to 1"), 1);
     EXPECT_EQ(findings(f, Severity::Serious, "vertex 7 sums to 0.8"), 1);
 }
 
@@ -69,8 +71,8 @@ TEST(RigCheck, FindsNegativeWeightsAndEmptyRows) {
     setRow(c.weights, 3, {{0, 1.5f}, {1, -0.5f}});
     setRow(c.weights, 9, {});
     const auto f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:4: 1 negative or non-finite weights"), 1);
-    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:10: 1 vertices have no weight"), 1);
+    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:4: 1 negative or non-finite weight ("), 1);
+    EXPECT_EQ(findings(f, Severity::Serious, "arm.attach:10: 1 vertex has no weight"), 1);
 }
 
 TEST(RigCheck, WarnsAboutTooManyInfluencesAndUnfollowedJoints) {
@@ -80,7 +82,7 @@ TEST(RigCheck, WarnsAboutTooManyInfluencesAndUnfollowedJoints) {
     RigCheckOptions o;
     o.maxInfluences = 4;
     auto f = checkRig(c, o);
-    EXPECT_EQ(findings(f, Severity::Warning, "1 vertices have more than 4 influences"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "1 vertex has more than 4 influences"), 1);
     EXPECT_EQ(countSeverity(f, Severity::Serious), 0);
     o.maxInfluences = 5;
     f = checkRig(c, o);
@@ -89,8 +91,8 @@ TEST(RigCheck, WarnsAboutTooManyInfluencesAndUnfollowedJoints) {
     // Nothing follows joint 5 once vertex 0 is rebound; the root is never reported.
     setRow(c.weights, 0, {{1, 1.0f}});
     f = checkRig(c, o);
-    EXPECT_EQ(findings(f, Severity::Warning, "2 joints no vertex follows: joint 3 'j3', joint 4 'j4'"), 1);
-    EXPECT_EQ(findings(f, Severity::Note, "1 end joints no vertex follows (usual for end markers): joint 5 'j5'"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "2 joints move no vertex: joint 3 'j3', joint 4 'j4'"), 1);
+    EXPECT_EQ(findings(f, Severity::Note, "joint 5 'j5', an end joint, moves no vertex (usual for an end marker, such as a fingertip)"), 1);
     EXPECT_EQ(findings(f, Severity::Warning, "'j0'"), 0);
 }
 
@@ -98,16 +100,27 @@ TEST(RigCheck, FindsZeroLengthBonesAndBonesParallelToZ) {
     Character c = cleanArm();
     c.skeleton = skeletonAt({{0, 0, 0}, {0, 0, 0}, {0, 0, 1}}, {-1, 0, 1});
     const auto f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Note, "arm.skel: 1 zero-length bones: joint 0 'j0' -> joint 1 'j1'"), 1);
-    EXPECT_EQ(findings(f, Severity::Warning, "arm.skel: 1 bones parallel to z"), 1);
+    EXPECT_EQ(findings(f, Severity::Note, "arm.skel: 1 zero-length bone: joint 0 'j0' -> joint 1 'j1'"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "arm.skel: 1 bone nearly parallel to z (within 0.81 degrees"), 1);
     EXPECT_EQ(findings(f, Severity::Warning, "joint 1 'j1' -> joint 2 'j2'"), 1);
+}
+
+TEST(RigCheck, BonesNearlyParallelToZAreFoundWithinTheirAngleOnly) {
+    Character c = cleanArm();
+    const float near = 0.5f * 3.14159265f / 180.0f, far = 2.0f * 3.14159265f / 180.0f;
+    c.skeleton = skeletonAt({{0, 0, 0}, {std::sin(near), 0, std::cos(near)}, {0, 0, 0}, {std::sin(far), 0, -std::cos(far)}},
+                            {-1, 0, 0, 2});
+    const auto f = checkRig(c, {});
+    EXPECT_EQ(findings(f, Severity::Warning, "1 bone nearly parallel to z (within 0.81 degrees"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "joint 0 'j0' -> joint 1 'j1'"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "'j3'"), 0);
 }
 
 TEST(RigCheck, FindsDegenerateTriangles) {
     Character c = cleanArm();
     c.mesh.triangles.push_back({4, 4, 5});
     const auto f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Warning, "arm.obj: 1 degenerate triangles"), 1);
+    EXPECT_EQ(findings(f, Severity::Warning, "arm.obj: 1 degenerate triangle,"), 1);
     EXPECT_EQ(findings(f, Severity::Warning, "5 5 6"), 1);
 }
 
@@ -119,11 +132,11 @@ TEST(RigCheck, DuplicateVerticesAreSeriousOnlyWhenTheirWeightsDiffer) {
     for (auto i = c.weights.offsets[v]; i < c.weights.offsets[v + 1]; ++i) same.emplace_back(c.weights.joints[i], c.weights.weights[i]);
     c.weights.addRow(same);
     auto f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Note, "1 duplicate vertices share"), 1);
+    EXPECT_EQ(findings(f, Severity::Note, "1 duplicate vertex shares"), 1);
     EXPECT_EQ(countSeverity(f, Severity::Serious), 0);
 
     setRow(c.weights, c.mesh.vertexCount() - 1, {{1, 1.0f}});  // the twin follows another joint: a tear
     f = checkRig(c, {});
-    EXPECT_EQ(findings(f, Severity::Serious, "1 duplicate vertices have other weights than their twin"), 1);
+    EXPECT_EQ(findings(f, Severity::Serious, "1 duplicate vertex has other weights than its twin"), 1);
     EXPECT_EQ(findings(f, Severity::Serious, "vertex " + std::to_string(c.mesh.vertexCount()) + " and vertex 31"), 1);
 }

@@ -21,7 +21,12 @@ awk -v a="${agree:-0}" 'BEGIN { exit !(a >= 85) }' && ok || bad "dominant joint 
 "$M" info --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/auto.attach" | grep -q "^vertices: 13336" && ok || bad "auto weights load"
 printf '0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n1.0 0 0\n' >"$tmp/knee.pose"
 "$M" pose --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/auto.attach" --pose "$tmp/knee.pose" -o "$tmp/knee.obj" && ok || bad "pose with auto weights"
-expect_status "check auto weights" 0 "^0 serious" "$M" check --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/auto.attach"
+# one influence policy: `check` does not complain about what `weights` writes, by default or
+# with the same --max-influences given to both
+expect_status "check auto weights" 0 "^0 serious, 0 warnings" "$M" check --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/auto.attach"
+"$M" weights "$C/Model1" -k 6 -o "$tmp/k6.attach" | grep -q "up to 6 influences" && ok || bad "weights -k 6"
+expect_status "check -k 6 on weights -k 6" 0 "^0 serious, 0 warnings" "$M" check --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/k6.attach" -k 6
+expect_status "check -k 4 on weights -k 6" 0 "more than 4 influences" "$M" check --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/k6.attach"
 # explicit files, and the progress bar when forced
 "$M" weights --skel "$C/Model2.skel" --mesh "$C/Model2.obj" -o "$tmp/m2.attach" --progress >/dev/null 2>"$tmp/err" || bad "weights explicit files"
 grep -q "bone heat \[#" "$tmp/err" && ok || bad "no progress bar with --progress"
@@ -33,8 +38,20 @@ expect_status "no such model" 1 "no model '.*nothing'" "$M" weights "$tmp/nothin
 # fewer influences when asked
 "$M" weights "$C/Model1" -o "$tmp/k2.attach" --max-influences 2 >/dev/null || bad "weights -k 2"
 awk '{ n = 0; for (i = 1; i <= NF; i++) if ($i != 0) n++; if (n > 2) bad++ } END { exit bad > 0 }' "$tmp/k2.attach" && ok || bad "--max-influences 2 not honored"
-# a built-in character: its root owns bones, which .attach cannot hold: said so
-expect_status "weights built-in" 0 "warning: the root joint 'pelvis' owns bones" "$M" weights dog -o "$tmp/dog.attach"
+# a built-in character: its root, file joint 0, owns bones, which .attach cannot hold: said so
+expect_status "weights built-in" 0 "note: file joint 0 \('pelvis', the root\) has no column in .attach" "$M" weights dog -o "$tmp/dog.attach"
+
+# The root on a middle line: Model1 with joints 0 and 8 swapped (parents renumbered), so file
+# joint 0 is a hip that owns the thigh. Its weight has no column in .attach: it must get none,
+# not be computed and dropped (rows summed to as little as 0.09). Every row sums to 1.
+awk -v a=0 -v b=8 'function s(i) { return i == a ? b : i == b ? a : i }
+  { line[NR - 1] = $0 } END { for (i = 0; i < NR; i++) { split(line[s(i)], f, " "); p = f[4] < 0 ? f[4] : s(f[4]); print f[1], f[2], f[3], p } }' \
+  "$C/Model1.skel" >"$tmp/moved.skel"
+expect_status "weights, root on line 9" 0 "note: file joint 0 \('joint0'\) has no column in .attach, so it gets no weight: the [0-9]+ vertices" \
+  "$M" weights --skel "$tmp/moved.skel" --mesh "$C/Model1.obj" -o "$tmp/moved.attach"
+awk '{ s = 0; for (i = 1; i <= NF; i++) s += $i; if (s < 0.99999 || s > 1.00001) bad++ } END { exit bad > 0 }' "$tmp/moved.attach" \
+  && ok || bad "root on line 9: rows written do not sum to 1"
+expect_status "check, root on line 9" 0 "^0 serious" "$M" check --skel "$tmp/moved.skel" --mesh "$C/Model1.obj" --weights "$tmp/moved.attach"
 
 # bad input: file:line, exit 1, nothing written
 sed '3s/.*/0 0 0 99/' "$C/Model1.skel" >"$tmp/bad.skel"
@@ -42,9 +59,9 @@ expect_status "bad skel" 1 "bad.skel:3: parent index 99 out of range" "$M" weigh
 [ -e "$tmp/never.attach" ] && bad "output written despite the error" || ok
 expect_status "missing mesh" 1 "cannot open" "$M" weights --skel "$C/Model1.skel" --mesh "$tmp/none.obj" -o "$tmp/never.attach"
 expect_status "needs a mesh" 1 "no mesh to weight" "$M" weights --skel "$C/Model1.skel" -o "$tmp/never.attach"
-expect_status "needs -o" 106 "output" "$M" weights "$C/Model1"
+expect_status "needs -o" 64 "^marionette: --output is required" "$M" weights "$C/Model1"
 head -n 10 "$C/Model1.attach" >"$tmp/short.attach"
-expect_status "short reference" 1 "short.attach: 10 weight rows, but the mesh has 13336" "$M" weights "$C/Model1" -o "$tmp/x.attach" --compare "$tmp/short.attach"
+expect_status "short reference" 1 "short.attach: 10 weight rows, but .*Model1.obj has 13336 vertices" "$M" weights "$C/Model1" -o "$tmp/x.attach" --compare "$tmp/short.attach"
 expect_status "no output dir" 1 "cannot create" "$M" weights "$C/Model1" -o /nonexistent-dir/x.attach
 
 # check: the course models have nothing serious; crafted defects are found and fail
@@ -55,9 +72,9 @@ cp "$C/Model1.obj" "$C/Model1.skel" "$tmp/"
 # row 5 sums to 0.5, row 7 sums to 1 with a negative weight, row 9 is empty
 awk 'NR == 5 || NR == 7 || NR == 9 { for (i = 1; i <= NF; i++) $i = 0 } NR == 5 { $10 = 0.5 } NR == 7 { $10 = -0.2; $11 = 1.2 } { print }' \
   "$C/Model1.attach" >"$tmp/Model1.attach"
-expect_status "check bad sums" 2 "serious: .*Model1.attach:5: 1 rows do not sum to 1" "$M" check "$tmp/Model1"
-grep -q "serious: .*Model1.attach:7: 1 negative or non-finite weights" "$tmp/out" && ok || bad "check negative weight"
-grep -q "serious: .*Model1.attach:9: 1 vertices have no weight" "$tmp/out" && ok || bad "check empty row"
+expect_status "check bad sums" 2 "serious: .*Model1.attach:5: 1 row does not sum to 1" "$M" check "$tmp/Model1"
+grep -q "serious: .*Model1.attach:7: 1 negative or non-finite weight " "$tmp/out" && ok || bad "check negative weight"
+grep -q "serious: .*Model1.attach:9: 1 vertex has no weight" "$tmp/out" && ok || bad "check empty row"
 grep -q "^3 serious" "$tmp/out" && ok || bad "check serious count"
 # the raw rows are checked, not the loader's normalized ones
 expect_status "check reads raw weights" 0 "^0 serious" "$M" check "$C/Model2"

@@ -12,7 +12,7 @@ namespace {
 
 constexpr float kDuplicateFraction = 1e-6f;       // of the mesh's diagonal
 constexpr double kDegenerateAreaFraction = 1e-14;  // of the diagonal squared
-constexpr float kParallelToZ = 0.9999f;            // |cos| between a bone and z (about 0.8 degrees)
+constexpr float kParallelToZ = 0.9999f;            // |cos| between a bone and z: within 0.81 degrees
 constexpr float kTearingDistance = 0.01f;          // half the L1 distance between duplicates' rows
 
 std::string format(const char* fmt, double x) {
@@ -20,6 +20,9 @@ std::string format(const char* fmt, double x) {
     std::snprintf(buf, sizeof buf, fmt, x);
     return buf;
 }
+
+// "1 row", "2 rows": counts in findings read as English.
+std::string counted(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
 
 std::string vertexLine(const CharacterSources& n, int v) { return n.weights + ":" + std::to_string(v + 1); }
 
@@ -54,14 +57,14 @@ void checkWeights(const Character& c, const RigCheckOptions& o, const CharacterS
         else if (!(std::abs(sum - 1.0f) <= o.sumTolerance)) badSum.add(v, "vertex " + std::to_string(v + 1) + " sums to " + format("%.6g", sum));
         if (w.influenceCount(v) > o.maxInfluences) crowded.add(v, "vertex " + std::to_string(v + 1) + " has " + std::to_string(w.influenceCount(v)));
     }
-    auto report = [&](Severity s, const Tally& t, const std::string& what) {
+    auto report = [&](Severity s, const Tally& t, const char* one, const char* many, const std::string& what) {
         if (t.count > 0)
-            out.push_back({s, vertexLine(n, t.first) + ": " + std::to_string(t.count) + " " + what + " (first: " + t.detail + ")"});
+            out.push_back({s, vertexLine(n, t.first) + ": " + counted(t.count, one, many) + what + " (first: " + t.detail + ")"});
     };
-    report(Severity::Serious, badSum, "rows do not sum to 1 within " + format("%g", o.sumTolerance));
-    report(Severity::Serious, negative, "negative or non-finite weights");
-    report(Severity::Serious, empty, "vertices have no weight");
-    report(Severity::Warning, crowded, "vertices have more than " + std::to_string(o.maxInfluences) + " influences");
+    report(Severity::Serious, badSum, "row does", "rows do", " not sum to 1 within " + format("%g", o.sumTolerance));
+    report(Severity::Serious, negative, "negative or non-finite weight", "negative or non-finite weights", "");
+    report(Severity::Serious, empty, "vertex has", "vertices have", " no weight");
+    report(Severity::Warning, crowded, "vertex has", "vertices have", " more than " + std::to_string(o.maxInfluences) + " influences");
 
     // A leaf no vertex follows is usually an end marker (a fingertip): a note, not a warning.
     std::string inner, leaves;
@@ -72,11 +75,12 @@ void checkWeights(const Character& c, const RigCheckOptions& o, const CharacterS
         else inner += (innerCount++ ? ", " : "") + jointName(c.skeleton, j);
     }
     if (innerCount > 0)
-        out.push_back({Severity::Warning, n.weights + ": " + std::to_string(innerCount) +
-                                              " joints no vertex follows: " + inner});
-    if (leafCount > 0)
+        out.push_back({Severity::Warning, n.weights + ": " + counted(innerCount, "joint moves", "joints move") + " no vertex: " + inner});
+    if (leafCount == 1)
+        out.push_back({Severity::Note, n.weights + ": " + leaves + ", an end joint, moves no vertex (usual for an end marker, such as a fingertip)"});
+    else if (leafCount > 1)
         out.push_back({Severity::Note, n.weights + ": " + std::to_string(leafCount) +
-                                           " end joints no vertex follows (usual for end markers): " + leaves});
+                                           " end joints move no vertex (usual for end markers, such as fingertips): " + leaves});
 }
 
 void checkBones(const Character& c, const CharacterSources& n, std::vector<RigFinding>& out) {
@@ -93,10 +97,11 @@ void checkBones(const Character& c, const CharacterSources& n, std::vector<RigFi
         else if (std::abs(d.normalized().z()) > kParallelToZ) parallel += (parallelCount++ ? ", " : "") + bone;
     }
     if (parallelCount > 0)
-        out.push_back({Severity::Warning, n.skeleton + ": " + std::to_string(parallelCount) +
-                                              " bones parallel to z (the z x bone drawing frame is undefined): " + parallel});
+        out.push_back({Severity::Warning, n.skeleton + ": " + counted(parallelCount, "bone", "bones") + " nearly parallel to z (within " +
+                                              format("%.2f", std::acos(kParallelToZ) * 180.0 / 3.14159265358979) +
+                                              " degrees; the drawing frame z x bone is unstable there): " + parallel});
     if (zeroCount > 0)
-        out.push_back({Severity::Note, n.skeleton + ": " + std::to_string(zeroCount) + " zero-length bones: " + zero});
+        out.push_back({Severity::Note, n.skeleton + ": " + counted(zeroCount, "zero-length bone", "zero-length bones") + ": " + zero});
 }
 
 void checkMesh(const Character& c, const CharacterSources& n, std::vector<RigFinding>& out) {
@@ -115,8 +120,8 @@ void checkMesh(const Character& c, const CharacterSources& n, std::vector<RigFin
                                   std::to_string(bb + 1) + " " + std::to_string(cc + 1));
     }
     if (degenerate.count > 0)
-        out.push_back({Severity::Warning, n.mesh + ": " + std::to_string(degenerate.count) +
-                                              " degenerate triangles, with repeated corners or no area (first: " +
+        out.push_back({Severity::Warning, n.mesh + ": " + counted(degenerate.count, "degenerate triangle", "degenerate triangles") +
+                                              ", with repeated corners or no area (first: " +
                                               degenerate.detail + ")"});
 
     const Welding weld = weldVertices(m.positions, kDuplicateFraction * diagonal);
@@ -141,12 +146,15 @@ void checkMesh(const Character& c, const CharacterSources& n, std::vector<RigFin
             tearing.add(v, "vertex " + std::to_string(v + 1) + " and vertex " + std::to_string(first + 1));
     }
     if (tearing.count > 0)
-        out.push_back({Severity::Serious, n.mesh + ": " + std::to_string(tearing.count) +
-                                              " duplicate vertices have other weights than their twin, so the mesh tears "
-                                              "there when posed (first: " + tearing.detail + ")"});
+        out.push_back({Severity::Serious, n.mesh + ": " +
+                                              counted(tearing.count, "duplicate vertex has other weights than its twin",
+                                                      "duplicate vertices have other weights than their twins") +
+                                              ", so the mesh tears there when posed (first: " + tearing.detail + ")"});
     if (weld.duplicates() > tearing.count)
-        out.push_back({Severity::Note, n.mesh + ": " + std::to_string(weld.duplicates() - tearing.count) +
-                                           " duplicate vertices share their twin's position and weights (a seam; harmless)"});
+        out.push_back({Severity::Note, n.mesh + ": " +
+                                           counted(weld.duplicates() - tearing.count, "duplicate vertex shares its twin's",
+                                                   "duplicate vertices share their twins'") +
+                                           " position and weights (a seam; harmless)"});
 }
 
 }  // namespace

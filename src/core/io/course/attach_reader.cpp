@@ -10,6 +10,8 @@ namespace marionette {
 
 namespace {
 
+std::string counted(std::size_t n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
 // The common row, exactly `columns` plain decimals, in one pass without splitting it into
 // fields first: appends its nonzero weights (their joints ascend, as SkinWeights wants)
 // and returns true. Returns false, having appended nothing, for anything else (a blank
@@ -45,7 +47,10 @@ bool appendPlainRow(std::string_view line, int columns, SkinWeights& w) {
 
 }  // namespace
 
-SkinWeights parseAttach(std::string_view text, const std::string& source, int jointCount, int vertexCount) {
+SkinWeights parseAttach(std::string_view text, const std::string& source, int jointCount, int vertexCount,
+                        const std::string& skeletonSource, const std::string& meshSource) {
+    const std::string skeleton = skeletonSource.empty() ? "the skeleton" : skeletonSource;
+    const std::string mesh = meshSource.empty() ? "the mesh" : meshSource;
     TextScanner in(text, source);
     const int columns = jointCount - 1;
     SkinWeights w;
@@ -59,11 +64,18 @@ SkinWeights parseAttach(std::string_view text, const std::string& source, int jo
         }
         const auto& f = in.fields();
         if (f.empty()) continue;  // blank (trailing) lines
-        if (static_cast<int>(f.size()) != columns)
-            in.fail("expected " + std::to_string(columns) + " weights (joints 1.." + std::to_string(jointCount - 1) +
-                    "), got " + std::to_string(f.size()));
+        if (static_cast<int>(f.size()) != columns) {
+            const std::string holds = std::to_string(columns) + " (joints 1.." + std::to_string(jointCount - 1) +
+                                      "; file joint 0 has no column)";
+            // A first row that does not fit is a whole file made for another skeleton, most likely.
+            if (rows == 0)
+                in.fail(counted(f.size(), "weight", "weights") + ", but " + skeleton + " has " + std::to_string(jointCount) +
+                        " joints, so a row holds " + holds + ": are these weights for another skeleton?");
+            in.fail(counted(f.size(), "weight", "weights") + ", but a row holds " + holds + " for the " +
+                    std::to_string(jointCount) + " joints of " + skeleton);
+        }
         if (rows == vertexCount)
-            in.fail("more weight rows than the mesh's " + std::to_string(vertexCount) + " vertices");
+            in.fail("more weight rows than the " + std::to_string(vertexCount) + " vertices of " + mesh);
         row.clear();
         for (int c = 0; c < columns; ++c) {
             const float value = in.parseFloat(f[c], "weight");
@@ -82,13 +94,14 @@ SkinWeights parseAttach(std::string_view text, const std::string& source, int jo
     }
     if (rows != vertexCount)
         throw InputError(source, 0,
-                         std::to_string(rows) + " weight rows, but the mesh has " + std::to_string(vertexCount) +
-                             " vertices");
+                         counted(rows, "weight row", "weight rows") + ", but " + mesh + " has " + std::to_string(vertexCount) +
+                             " vertices, one row each");
     return w;
 }
 
-SkinWeights readAttach(const std::string& path, int jointCount, int vertexCount) {
-    return parseAttach(readTextFile(path), path, jointCount, vertexCount);
+SkinWeights readAttach(const std::string& path, int jointCount, int vertexCount, const std::string& skeletonSource,
+                       const std::string& meshSource) {
+    return parseAttach(readTextFile(path), path, jointCount, vertexCount, skeletonSource, meshSource);
 }
 
 void writeAttach(const std::string& path, const SkinWeights& weights, int jointCount) {

@@ -11,8 +11,13 @@
 
 namespace marionette {
 
-SkinWeights parseAttach(std::string_view text, const std::string& source, int jointCount, int vertexCount);
-SkinWeights readAttach(const std::string& path, int jointCount, int vertexCount);
+// skeletonSource and meshSource name the files the counts come from, so that weights paired
+// with another character's skeleton or mesh say which files disagree (empty: "the skeleton",
+// "the mesh").
+SkinWeights parseAttach(std::string_view text, const std::string& source, int jointCount, int vertexCount,
+                        const std::string& skeletonSource = {}, const std::string& meshSource = {});
+SkinWeights readAttach(const std::string& path, int jointCount, int vertexCount, const std::string& skeletonSource = {},
+                       const std::string& meshSource = {});
 
 // Writes weights in the same format, with enough digits to read back the same floats.
 void writeAttach(const std::string& path, const SkinWeights& weights, int jointCount);

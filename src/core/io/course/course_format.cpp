@@ -46,7 +46,7 @@ Asset readCourse(const AssetSpec& spec) {
         c->mesh = readObj(meshPath);
         const bool haveWeights = !spec.weights.empty() || (!weightsPath.empty() && (!spec.weightsOptional || std::filesystem::exists(weightsPath)));
         if (haveWeights) {
-            c->weights = readAttach(weightsPath, c->skeleton.size(), c->mesh.vertexCount());
+            c->weights = readAttach(weightsPath, c->skeleton.size(), c->mesh.vertexCount(), skelPath, meshPath);
             int negative = 0;
             for (float w : c->weights.weights) negative += w < 0.0f;
             if (negative > 0) c->warnings.push_back(weightsPath + ": " + std::to_string(negative) + " negative weights");
