@@ -1,6 +1,8 @@
 # The marionette command line: thin wrappers over the core (and the viewer, when built).
 add_library(marionette_cli_commands STATIC
   commands.cpp
+  exit_status.cpp
+  option_values.cpp
   model_options.cpp
   info_command.cpp
   pose_command.cpp

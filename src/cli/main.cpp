@@ -6,7 +6,7 @@
 #include <exception>
 
 #include "cli/commands.hpp"
-#include "core/error.hpp"
+#include "cli/exit_status.hpp"
 
 int main(int argc, char** argv) {
     // Meshes, weights and skinned vertices are large buffers made and freed again on every
@@ -24,13 +24,20 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
-    } catch (const marionette::InputError& e) {
-        std::fprintf(stderr, "%s\n", e.what());
-        return 1;
-    } catch (const std::exception& e) {
+        // --help and --version end the parse with status 0; a command's own status (check's 2)
+        // comes as a RuntimeError with nothing to print.
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
+        if (e.get_name() == "RuntimeError") return e.get_exit_code();
+        std::fprintf(stderr, "marionette: %s\nRun 'marionette %s--help' for the options.\n", e.what(),
+                     marionette::cli::subcommandPath(app).c_str());
+        return marionette::cli::kExitUsage;
+    } catch (const marionette::cli::UsageError& e) {
         std::fprintf(stderr, "marionette: %s\n", e.what());
-        return 1;
+        return marionette::cli::kExitUsage;
+    } catch (const std::exception& e) {
+        // Bad input: InputError's `file:line: what`, and every other failure of a command.
+        std::fprintf(stderr, "marionette: %s\n", e.what());
+        return marionette::cli::kExitBadInput;
     }
-    return 0;
+    return marionette::cli::kExitOk;
 }

@@ -21,7 +21,8 @@ void ModelOptions::add(CLI::App& cmd, bool required) {
         ->check(CLI::NonNegativeNumber);
     cmd.add_flag("--raw-weights", rawWeights, "Keep the weights exactly as in the file (no row normalization)");
     if (required) {
-        cmd.callback([this, &cmd] {
+        // On parse completion: the command's own final_callback (its run) would replace a callback().
+        cmd.parse_complete_callback([this, &cmd] {
             if (model.empty() && skel.empty())
                 throw CLI::RequiredError(cmd.get_name() + ": give a MODEL, or --skel (with --mesh and --weights)");
         });
@@ -83,7 +84,7 @@ int jointFromArgument(const Skeleton& skeleton, const std::string& text, const s
 }
 
 void printWarnings(const Character& character) {
-    for (const auto& w : character.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    for (const auto& w : character.warnings) std::fprintf(stderr, "marionette: warning: %s\n", w.c_str());
 }
 
 }  // namespace marionette::cli

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/option_values.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -25,57 +26,39 @@ struct RenderArgs {
     int samples = 4, quality = 92;
 };
 
-void parseSize(const std::string& text, int& width, int& height) {
-    char x = 0, extra = 0;
-    std::istringstream in(text);
-    if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') || (in >> extra) || width < 1 || height < 1 ||
-        width > 16384 || height > 16384)
-        throw CLI::ValidationError("--size", "'" + text + "' is not WIDTHxHEIGHT with each 1..16384 (e.g. 800x600)");
-}
-
-// YAW,PITCH[,DISTANCE]: degrees, degrees, scene units.
+// YAW,PITCH[,DISTANCE]: degrees, degrees, scene units (validated by numberListValidator).
 void applyCamera(const std::string& text, render::OrbitCamera& camera) {
-    std::istringstream in(text);
-    float values[3] = {0, 0, 0};
-    int count = 0;
-    std::string field;
-    while (std::getline(in, field, ',')) {
-        std::size_t used = 0;
-        float v = 0;
-        try {
-            v = std::stof(field, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (count == 3 || used == 0 || used != field.size() || !std::isfinite(v))
-            throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE] (degrees, degrees, units)");
-        values[count++] = v;
-    }
-    if (count < 2) throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE]");
+    const std::vector<float> values = numbersOf(text);
     camera.yaw = values[0] * 3.14159265f / 180.0f;
     camera.pitch = std::clamp(values[1], -89.0f, 89.0f) * 3.14159265f / 180.0f;
-    if (count == 3) {
-        if (values[2] <= 0) throw CLI::ValidationError("--camera", "the distance must be positive");
-        camera.distance = values[2];
-    }
+    if (values.size() == 3) camera.distance = values[2];
 }
 
-// X,Y,Z: the point the camera orbits and looks at.
-Vec3 parseTarget(const std::string& text) {
-    std::istringstream in(text);
-    Vec3 p;
-    char comma1 = 0, comma2 = 0, extra = 0;
-    if (!(in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z()) || comma1 != ',' || comma2 != ',' || (in >> extra) ||
-        !p.allFinite())
-        throw CLI::ValidationError("--target", "'" + text + "' is not X,Y,Z");
-    return p;
+// The legend beside the picture, if any: it takes its width out of the requested size, so
+// the image is exactly --size, and at most this share of it (its text gets smaller first).
+constexpr int kLegendMaxPercent = 40;
+int legendMaxWidth(int imageWidth) { return imageWidth * kLegendMaxPercent / 100; }
+
+// Empty when none is wanted, or when even its smallest text does not fit (then said, once).
+render::Legend legendFor(const RenderArgs& args, const render::ViewOptions& options, const Character& character,
+                         const Instance& instance, int width, int height) {
+    // In the skeleton view only the joint spheres carry colors (their hues), so only the
+    // joint legends apply there.
+    const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
+    if (args.noLegend || !colorsShown) return {};
+    render::Legend legend = render::colorModeInfo(options.colorMode)
+                                .legend({character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor});
+    const int panel = render::legendPanelWidth(legend, height, legendMaxWidth(width));
+    if (panel > legendMaxWidth(width)) {
+        std::fprintf(stderr, "marionette: warning: --size %dx%d leaves no room for the legend (%d pixels wide): drawn "
+                             "without it (--no-legend leaves it out without this warning)\n", width, height, panel);
+        return {};
+    }
+    return legend;
 }
 
 void run(const RenderArgs& args) {
-    int width = 0, height = 0;
-    parseSize(args.size, width, height);
-    if (!render::isSupportedImagePath(args.output))
-        throw CLI::ValidationError("--output", "'" + args.output + "': the image type comes from the extension: .png, .jpg or .jpeg");
+    const ImageSize size = imageSizeOf(args.size);
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
@@ -98,6 +81,11 @@ void run(const RenderArgs& args) {
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
+    // The legend's panel comes out of the requested width: the image is exactly --size.
+    const render::Legend legend = legendFor(args, options, *character, instance, size.width, size.height);
+    const int width = size.width - render::legendPanelWidth(legend, size.height, legendMaxWidth(size.width));
+    const int height = size.height;
+
     render::OffscreenContext context;
     render::OffscreenFramebuffer framebuffer(width, height, args.samples);
     render::Renderer renderer;
@@ -111,7 +99,10 @@ void run(const RenderArgs& args) {
     camera.pitch = 0.15f;
     camera.frame(merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
-    if (!args.target.empty()) camera.target = parseTarget(args.target);
+    if (!args.target.empty()) {
+        const std::vector<float> p = numbersOf(args.target);
+        camera.target = Vec3(p[0], p[1], p[2]);
+    }
 
     framebuffer.bind();
     // --compare: the same pose under the first two methods of the table, side by side:
@@ -132,17 +123,31 @@ void run(const RenderArgs& args) {
         for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
     }
     // The legend goes beside the picture, in the background's darker color, never over the character.
-    // In the skeleton view only the joint spheres carry colors (their hues), so only the
-    // joint legends apply there.
-    const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-    if (!args.noLegend && colorsShown)
-        image = render::withLegend(
-            image,
-            render::colorModeInfo(options.colorMode)
-                .legend({*character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor}),
-            options.backgroundBottom);
+    image = render::withLegend(image, legend, options.backgroundBottom, legendMaxWidth(size.width));
     render::writeImage(args.output, image, args.quality);
 }
+
+// --camera's third number, the distance, must be positive.
+CLI::Validator positiveDistance() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const auto values = parseNumberList(text);
+            if (values && values->size() == 3 && !((*values)[2] > 0.0f)) return "'" + text + "': the distance must be positive";
+            return {};
+        },
+        "", "positive distance");
+}
+
+// -o: the image type comes from the extension.
+CLI::Validator imagePath() {
+    return CLI::Validator(
+        [](std::string& path) -> std::string {
+            if (render::isSupportedImagePath(path)) return {};
+            return "'" + path + "': the image type comes from the extension: .png, .jpg or .jpeg";
+        },
+        "", "image path");
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app) {
@@ -150,14 +155,18 @@ void addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     args->model.add(*cmd);
     args->pose.add(*cmd);
-    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required();
-    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required()->check(imagePath());
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (a legend, if any, is inside it)")
+        ->capture_default_str()
+        ->check(imageSizeValidator({1, 1}, 16384));
     cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
     cmd->add_flag("--with-skeleton", args->withSkeleton, "Draw the skeleton over the mesh");
     cmd->add_option("--camera", args->camera,
                     "YAW,PITCH[,DISTANCE]: orbit angles in degrees about the character (0,0 looks along -Z), "
-                    "distance in model units (default: frame the character)");
-    cmd->add_option("--target", args->target, "X,Y,Z: the point the camera looks at (default: the character's center)");
+                    "distance in model units (default: frame the character)")
+        ->check(numberListValidator(2, 3, "YAW,PITCH[,DISTANCE]") & positiveDistance());
+    cmd->add_option("--target", args->target, "X,Y,Z: the point the camera looks at (default: the character's center)")
+        ->check(numberListValidator(3, 3, "X,Y,Z"));
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");

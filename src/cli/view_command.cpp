@@ -2,13 +2,17 @@
 // `a2 data/Model1`): open the interactive viewer. With no MODEL, the built-in humanoid.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 #include "app/gl_window.hpp"
 #include "app/viewer.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/model_options.hpp"
+#include "cli/option_values.hpp"
+#include "core/io/format_registry.hpp"
 
 namespace marionette::cli {
 
@@ -20,17 +24,11 @@ struct ViewArgs {
     std::string size = "1280x800";
 };
 
-void parseSize(const std::string& text, int& width, int& height) {
-    char x = 0;
-    char rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
-        width < 200 || height < 150 || width > 16384 || height > 16384)
-        throw std::invalid_argument("--size " + text + ": expected WxH, e.g. 1280x800 (at least 200x150)");
-}
-
 void runView(const ViewArgs& args) {
     app::ViewerOptions options;
-    parseSize(args.size, options.width, options.height);
+    const ImageSize size = imageSizeOf(args.size);
+    options.width = size.width;
+    options.height = size.height;
     options.posePath = args.pose.pose;
     const AssetSpec source = args.model.spec();
     options.sourceLabel = source.describe();
@@ -46,10 +44,25 @@ void runView(const ViewArgs& args) {
     }
 }
 
+// `marionette frobnicate`: a word that is neither a subcommand nor anything a model can be
+// (no file, no course prefix, no built-in). A path (with a '/') stays a model, whose error
+// says which file is missing.
+void refuseUnknownWord(const CLI::App& app, const std::string& word) {
+    if (word.empty() || word.find('/') != std::string::npos || std::filesystem::exists(word)) return;
+    if (findAssetFormat(AssetSpec::fromArgument(word))) return;
+    std::string commands, models;
+    for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    for (const AssetFormat& f : assetFormats()) models += std::string("\n  ") + f.description;
+    throw UsageError("no such subcommand or model '" + word + "'\nsubcommands: " + commands +
+                     "\nmodels:" + models + "\nRun 'marionette --help' for more.");
+}
+
 void addViewOptions(CLI::App& cmd, ViewArgs& args) {
     args.model.add(cmd, false);
     args.pose.add(cmd);
-    cmd.add_option("--size", args.size, "Window size WxH")->capture_default_str();
+    cmd.add_option("--size", args.size, "Window size WIDTHxHEIGHT")
+        ->capture_default_str()
+        ->check(imageSizeValidator({200, 150}, 16384));
 }
 
 }  // namespace
@@ -64,7 +77,9 @@ void addViewerCommands(CLI::App& app) {
     auto bareArgs = std::make_shared<ViewArgs>();
     addViewOptions(app, *bareArgs);
     app.final_callback([&app, bareArgs] {
-        if (app.get_subcommands().empty()) runView(*bareArgs);
+        if (!app.get_subcommands().empty()) return;
+        refuseUnknownWord(app, bareArgs->model.model);
+        runView(*bareArgs);
     });
 }
 

@@ -53,7 +53,8 @@ void drawText(Image& image, int x, int y, const std::string& text, int scale, Rg
     }
 }
 
-int textScale(const Image& image) { return std::max(1, (image.height + 499) / 500); }
+int textScaleFor(int height) { return std::max(1, (height + 499) / 500); }
+int textScale(const Image& image) { return textScaleFor(image.height); }
 }  // namespace
 
 void drawCaption(Image& image, int x, int y, const std::string& text) {
@@ -62,20 +63,48 @@ void drawCaption(Image& image, int x, int y, const std::string& text) {
     drawText(image, x + pad, y + pad + scale, text, scale, {235, 235, 235});
 }
 
-Image withLegend(const Image& image, const Legend& legend, const Vec3& panelColor) {
-    if (legend.empty() || image.width <= 0 || image.height <= 0) return image;
-    const int scale = textScale(image);
-    const int line = 12 * scale, swatch = 10 * scale, pad = 8 * scale, gap = 4 * scale;
-    const Rgb text{235, 235, 235};
+namespace {
+// Where the panel's parts go for an image `height` pixels tall.
+struct PanelLayout {
+    int scale, line, swatch, pad, gap, top, perColumn, columnWidth, width;
+};
 
+PanelLayout panelLayoutAt(const Legend& legend, int height, int scale) {
+    PanelLayout l;
+    l.scale = scale;
+    l.line = 12 * l.scale, l.swatch = 10 * l.scale, l.pad = 8 * l.scale, l.gap = 4 * l.scale;
     const int rows = int(legend.entries.size());
-    const int top = pad + line + gap;
-    const int perColumn = legend.continuous ? rows : std::max(1, std::min(rows, (image.height - top - pad) / line));
-    const int columns = (rows + perColumn - 1) / perColumn;
+    l.top = l.pad + l.line + l.gap;
+    l.perColumn = legend.continuous ? rows : std::max(1, std::min(rows, (height - l.top - l.pad) / l.line));
+    const int columns = (rows + l.perColumn - 1) / l.perColumn;
     int labelWidth = 0;
-    for (const auto& e : legend.entries) labelWidth = std::max(labelWidth, textWidth(e.label, scale));
-    const int columnWidth = swatch + gap + labelWidth + pad;
-    const int panelWidth = std::max(pad + columns * columnWidth, 2 * pad + textWidth(legend.title, scale));
+    for (const auto& e : legend.entries) labelWidth = std::max(labelWidth, textWidth(e.label, l.scale));
+    l.columnWidth = l.swatch + l.gap + labelWidth + l.pad;
+    l.width = std::max(l.pad + columns * l.columnWidth, 2 * l.pad + textWidth(legend.title, l.scale));
+    return l;
+}
+
+// The text scale that goes with the height, smaller (down to 1x) while the panel is wider than maxWidth.
+PanelLayout panelLayout(const Legend& legend, int height, int maxWidth) {
+    for (int scale = textScaleFor(height);; --scale) {
+        const PanelLayout l = panelLayoutAt(legend, height, scale);
+        if (scale == 1 || l.width <= maxWidth) return l;
+    }
+}
+}  // namespace
+
+int legendPanelWidth(const Legend& legend, int imageHeight, int maxPanelWidth) {
+    if (legend.empty() || imageHeight <= 0) return 0;
+    return panelLayout(legend, imageHeight, maxPanelWidth).width;
+}
+
+Image withLegend(const Image& image, const Legend& legend, const Vec3& panelColor, int maxPanelWidth) {
+    if (legend.empty() || image.width <= 0 || image.height <= 0) return image;
+    const PanelLayout l = panelLayout(legend, image.height, maxPanelWidth);
+    const int scale = l.scale, line = l.line, swatch = l.swatch, pad = l.pad, gap = l.gap, top = l.top;
+    const int perColumn = l.perColumn, columnWidth = l.columnWidth, panelWidth = l.width;
+    const int rows = int(legend.entries.size());
+    const Rgb text{235, 235, 235};
 
     Image out(image.width + panelWidth, image.height);
     for (int y = 0; y < image.height; ++y)

@@ -43,8 +43,38 @@ expect_fail "missing file" "cannot open" "$M" info --skel "$C/Model1.skel" --mes
 : >"$tmp/empty.skel"
 expect_fail "empty skel" "empty.skel: no joints" "$M" info --skel "$tmp/empty.skel" --mesh "$C/Model1.obj" --weights "$C/Model1.attach"
 head -n 100 "$C/Model1.attach" >"$tmp/short.attach"
-expect_fail "short attach" "short.attach: 100 weight rows, but the mesh has 13336" "$M" info --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/short.attach"
+expect_fail "short attach" "short.attach: 100 weight rows, but .*Model1.obj has 13336 vertices" "$M" info --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/short.attach"
 expect_fail "no output dir" "cannot create" "$M" pose "$C/Model1" -o /nonexistent-dir/x.obj
 expect_fail "pose needs -o" "output" "$M" pose "$C/Model1"
+
+# A skeleton paired with another character's weights: both files and both counts are named.
+printf '0.5 0.5\n' >"$tmp/other.attach"
+expect_status "weights of another skeleton" 1 \
+  "^marionette: .*other.attach:1: 2 weights, but .*Model1.skel has 18 joints, so a row holds 17 \(joints 1..17; file joint 0 has no column\): are these weights for another skeleton\?" \
+  "$M" info --skel "$C/Model1.skel" --mesh "$C/Model1.obj" --weights "$tmp/other.attach"
+
+# Exit statuses, one meaning each (README): 0 done, 1 bad input, 2 check found something
+# serious, 64 a usage error; every message starts with `marionette:`.
+expect_status "unknown option" 64 "^marionette: The following argument was not expected: --frobnicate" "$M" info "$C/Model1" --frobnicate
+grep -q "^Run 'marionette info --help' for the options" "$tmp/out" && ok || bad "usage hint names the subcommand"
+expect_status "missing value" 64 "^marionette: " "$M" pose "$C/Model1" -o
+expect_status "no model given" 64 "^marionette: .*give a MODEL" "$M" info
+expect_status "bad input" 1 "^marionette: .*Model1.skel:3: parent index 99 out of range" "$M" info "$tmp/Model1"
+expect_status "help" 0 "Subcommands" "$M" --help
+expect_status "version" 0 "^marionette [0-9]" "$M" --version
+# `marionette WORD` where WORD is neither a subcommand nor a model: both lists
+expect_status "no such subcommand" 64 "^marionette: no such subcommand or model 'frobnicate'" "$M" frobnicate
+grep -q "^subcommands: info, pose, .*check" "$tmp/out" && ok || bad "frobnicate: the subcommands are listed"
+grep -q "built-in characters: humanoid" "$tmp/out" && ok || bad "frobnicate: the models are listed"
+# a path stays a model, and its error names the missing file
+expect_status "no such model path" 1 "^marionette: no model '.*/frobnicate'" "$M" "$tmp/frobnicate"
+# the viewer's --size is checked before anything else (no display needed to refuse it)
+expect_status "view --size" 64 "^marionette: --size: '12x' is not WIDTHxHEIGHT" "$M" view --size 12x
+expect_status "bare --size" 64 "^marionette: --size: '100x100' is out of range" "$M" --size 100x100
+
+# `info --skel S` alone: a skeleton without a mesh
+expect_status "info skeleton only" 0 "mesh: none \(a skeleton only\)" "$M" info --skel "$C/Model1.skel"
+grep -q "^joints: 18 (root 0)" "$tmp/out" && ok || bad "info skeleton only: joints"
+grep -q "^vertices:" "$tmp/out" && bad "info skeleton only: printed a mesh" || ok
 
 finish "cli"

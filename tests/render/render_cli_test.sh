@@ -17,19 +17,40 @@ printf '0 0 0\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n1.2 0 0\n' >"$tmp/bend.pose"
 "$M" render "$C/Model1" --size 64x64 --pose "$tmp/bend.pose" -o "$tmp/bent.png" && ok || bad "render --pose"
 cmp -s "$tmp/rest.png" "$tmp/bent.png" && bad "the pose did not change the picture" || ok
 
-# JPEG by extension; a legend widens the picture; the split view.
+# JPEG by extension; the split view. A legend goes beside the picture, inside the size asked
+# for (--size is the size of the image, legend or not).
 "$M" render "$C/Model1" --size 64x64 -o "$tmp/m.jpg" && ok || bad "render jpg"
 [ "$(od -An -tx1 -N2 "$tmp/m.jpg" | tr -d ' ')" = "ffd8" ] && ok || bad "jpg is not a JPEG"
-"$M" render "$C/Model1" --size 200x200 --colors heat --joint 5 -o "$tmp/heat.png" && ok || bad "render heat"
-w=$(png_size "$tmp/heat.png"); [ "${w%x*}" -gt 200 ] && [ "${w#*x}" = 200 ] && ok || bad "legend beside: got $w"
-"$M" render "$C/Model1" --size 200x200 --colors joints --no-legend -o "$tmp/nolegend.png" && ok || bad "--no-legend"
-[ "$(png_size "$tmp/nolegend.png")" = "200x200" ] && ok || bad "--no-legend size"
-"$M" render "$C/Model1" --size 200x200 --colors heat --joint 5 --skeleton -o "$tmp/skelheat.png" && ok || bad "skeleton heat"
-[ "$(png_size "$tmp/skelheat.png")" = "200x200" ] && ok || bad "a skeleton view has no weight legend"
-"$M" render "$C/Model1" --size 200x200 --colors joints --skeleton -o "$tmp/skelhues.png" && ok || bad "skeleton hues"
-w=$(png_size "$tmp/skelhues.png"); [ "${w%x*}" -gt 200 ] && ok || bad "skeleton hues legend: got $w"
+"$M" render "$C/Model1" --size 640x640 --colors joints -o "$tmp/joints.png" 2>"$tmp/err" && ok || bad "render joints"
+[ "$(png_size "$tmp/joints.png")" = "640x640" ] && ok || bad "--size 640x640 with a legend: got $(png_size "$tmp/joints.png")"
+[ -s "$tmp/err" ] && { bad "a legend that fits said something:"; cat "$tmp/err"; } || ok
+"$M" render "$C/Model1" --size 640x640 --colors joints --no-legend -o "$tmp/nolegend.png" && ok || bad "--no-legend"
+[ "$(png_size "$tmp/nolegend.png")" = "640x640" ] && ok || bad "--no-legend size"
+cmp -s "$tmp/joints.png" "$tmp/nolegend.png" && bad "the legend is missing" || ok
+"$M" render "$C/Model1" --size 480x300 --colors heat --joint 5 -o "$tmp/heat.png" && ok || bad "render heat"
+[ "$(png_size "$tmp/heat.png")" = "480x300" ] && ok || bad "heat legend size: got $(png_size "$tmp/heat.png")"
+# too narrow for any legend: the picture alone, at the size asked, and a warning
+expect_status "legend does not fit" 0 "^marionette: warning: --size 120x400 leaves no room for the legend" \
+  "$M" render "$C/Model1" --size 120x400 --colors joints -o "$tmp/narrow.png"
+[ "$(png_size "$tmp/narrow.png")" = "120x400" ] && ok || bad "narrow size: got $(png_size "$tmp/narrow.png")"
+"$M" render "$C/Model1" --size 480x300 --colors heat --joint 5 --skeleton -o "$tmp/skelheat.png" && ok || bad "skeleton heat"
+"$M" render "$C/Model1" --size 480x300 --colors heat --joint 5 --skeleton --no-legend -o "$tmp/skelheat0.png" && ok || bad "skeleton heat, no legend"
+cmp -s "$tmp/skelheat.png" "$tmp/skelheat0.png" && ok || bad "a skeleton view has no weight legend"
+"$M" render "$C/Model1" --size 480x300 --colors joints --skeleton -o "$tmp/skelhues.png" && ok || bad "skeleton hues"
+"$M" render "$C/Model1" --size 480x300 --colors joints --skeleton --no-legend -o "$tmp/skelhues0.png" && ok || bad "skeleton hues, no legend"
+cmp -s "$tmp/skelhues.png" "$tmp/skelhues0.png" && bad "skeleton hues have no legend" || ok
 "$M" render "$C/Model1" --size 128x64 --compare --gpu --smooth -o "$tmp/split.png" && ok || bad "--compare --gpu --smooth"
 "$M" render "$C/Model1" --size 64x64 --camera 90,30,3 --method dqs -o "$tmp/cam.png" && ok || bad "--camera --method"
+
+# Usage errors: refused as the command line is read (before the model is even looked for),
+# `marionette: --option: what`, exit status 64.
+for bad_option in "--size 12x" "--size 640x480x2" "--size x480" "--size 0x10" "--size 640x+480" \
+                  "--camera 1,,2" "--camera 1,2," "--camera 1" "--camera 1,2,3,4" "--camera 1,2,-3" \
+                  "--target 1,2" "--target 1,2,nan" "--output $tmp/x.bmp"; do
+  set -- $bad_option
+  expect_status "usage: $bad_option" 64 "^marionette: $1: " "$M" render "$tmp/nothere" -o "$tmp/x.png" "$@"
+done
+expect_status "usage: camera message" 64 "'1,,2' is not YAW,PITCH\[,DISTANCE\]" "$M" render "$tmp/nothere" --camera 1,,2 -o "$tmp/x.png"
 
 # Bad input: a message and exit 1, no output file.
 expect_fail "bad size" "WIDTHxHEIGHT" "$M" render "$C/Model1" --size 12 -o "$tmp/x.png"
