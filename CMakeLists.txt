@@ -34,7 +34,8 @@ find_package(Threads REQUIRED)
 set(MARIONETTE_COURSE_DATA "${CMAKE_SOURCE_DIR}/data/course" CACHE PATH "Course sample models (data/README.md)")
 if(NOT EXISTS "${MARIONETTE_COURSE_DATA}/Model1.skel")
   message(WARNING "The course models are not in ${MARIONETTE_COURSE_DATA} (see data/README.md): "
-                  "the tests that read them will fail. Set -DMARIONETTE_COURSE_DATA=DIR.")
+                  "the course_data test will fail and the tests that read them are skipped. "
+                  "Set -DMARIONETTE_COURSE_DATA=DIR.")
 endif()
 
 # The layers, each using only those before it (docs/architecture.md): core has no GL;

@@ -1,32 +1,37 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... [ENVIRONMENT VAR=value ...])
+# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ...)
 # One GoogleTest executable: linked with gtest_main, the shared helpers of tests/support
-# on its include path, the course data's location compiled in, and every TEST registered
-# with CTest on its own.
+# on its include path, and every TEST registered with CTest on its own. The course data's
+# location comes at run time, in $MARIONETTE_COURSE_DATA (test_support.hpp), not compiled
+# in: the objects are then the same in every checkout, and ccache shares them.
 function(marionette_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  target_compile_definitions(${name} PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
-  if(T_ENVIRONMENT)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${T_ENVIRONMENT}")
-  else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "MARIONETTE_COURSE_DATA=${MARIONETTE_COURSE_DATA}")
 endfunction()
 
 # marionette_add_shell_test(NAME SCRIPT [ENV VAR=value ...]): a bash test of the real
 # binary, sourcing tests/lib.sh for its checks.
+# A script that needs the course models calls `needs_course_data` (lib.sh), which skips it
+# (exit 77) when they are missing.
 function(marionette_add_shell_test name script)
   cmake_parse_arguments(T "" "" "ENV" ${ARGN})
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -E env MARIONETTE=$<TARGET_FILE:marionette> COURSE=${MARIONETTE_COURSE_DATA}
             TEST_LIB=${PROJECT_SOURCE_DIR}/tests/lib.sh ${T_ENV}
             bash ${script})
+  set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
+
+# The course models (data/README.md): this one test fails, saying where they should be and
+# where to read about them, when they are missing; the tests that read them are skipped then,
+# instead of each failing with "cannot open file".
+add_test(NAME course_data COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/course_data_test.sh ${MARIONETTE_COURSE_DATA})
 
 # One folder of tests per area of the tree. The renderer's and the viewer's need the GUI
 # layers (MARIONETTE_GUI=ON, the default).

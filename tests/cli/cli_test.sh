@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The command line end to end: runs the real binary on real and broken files.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 
 # --help everywhere
 "$M" --help | grep -q "info" && ok || bad "top-level --help lists info"

@@ -27,6 +27,7 @@ TEST(AssetRegistry, EveryFormatHasAnIdADescriptionAndLowerCaseExtensions) {
 }
 
 TEST(AssetRegistry, ExtensionsPrefixesAndNamesFindTheirReader) {
+    SKIP_WITHOUT_COURSE_DATA();
     EXPECT_STREQ(findAssetFormat(AssetSpec::fromArgument(courseModel(1)))->id, "course");
     EXPECT_STREQ(findAssetFormat(AssetSpec::fromArgument(courseModel(1) + ".SKEL"))->id, "course");
     EXPECT_STREQ(findAssetFormat(AssetSpec::fromArgument("dog"))->id, "builtin");

@@ -11,6 +11,7 @@ using namespace marionette;
 class CourseModel : public ::testing::TestWithParam<int> {};
 
 TEST_P(CourseModel, LoadsAndSkins) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = loadCourseModel(GetParam());
     EXPECT_EQ(c->skeleton.size(), 18);
     EXPECT_EQ(c->mesh.vertexCount(), 13336);
@@ -29,6 +30,7 @@ TEST_P(CourseModel, LoadsAndSkins) {
 }
 
 TEST_P(CourseModel, RawWeightsKeepTheFileSums) {
+    SKIP_WITHOUT_COURSE_DATA();
     AssetSpec src = AssetSpec::fromArgument(courseModel(GetParam()));
     src.rawWeights = true;
     const CharacterPtr c = loadCharacter(src);
@@ -45,6 +47,7 @@ TEST_P(CourseModel, RawWeightsKeepTheFileSums) {
 INSTANTIATE_TEST_SUITE_P(Course, CourseModel, ::testing::Values(1, 2, 3, 4));
 
 TEST(CourseFormat, AnyOfTheThreeFileNamesOpensTheCharacter) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (const char* ext : {"", ".skel", ".obj", ".attach"}) {
         const Asset a = loadAsset(AssetSpec::fromArgument(courseModel(1) + ext));
         EXPECT_EQ(a.format, "course") << ext;
@@ -57,6 +60,7 @@ TEST(CourseFormat, AnyOfTheThreeFileNamesOpensTheCharacter) {
 }
 
 TEST(CourseFormat, ASkeletonAloneIsACharacterWithoutAMesh) {
+    SKIP_WITHOUT_COURSE_DATA();
     AssetSpec spec;
     spec.skel = courseModel(2) + ".skel";
     const CharacterPtr c = loadCharacter(spec);
@@ -66,6 +70,7 @@ TEST(CourseFormat, ASkeletonAloneIsACharacterWithoutAMesh) {
 }
 
 TEST(CourseFormat, InverseBindsAreTheRestPosesInverses) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = loadCourseModel(3);
     for (int j = 0; j < c->skeleton.size(); ++j)
         EXPECT_TRUE((c->inverseBinds[j] * c->skeleton.restWorld(j)).matrix().isIdentity(1e-6f)) << j;

@@ -11,6 +11,7 @@
 using namespace marionette;
 
 TEST(Instance, ForwardKinematicsRunsOncePerPoseChange) {
+    SKIP_WITHOUT_COURSE_DATA();
     Instance instance(loadCourseModel(1));
     instance.jointWorld();
     instance.skinTransforms();
@@ -27,6 +28,7 @@ TEST(Instance, ForwardKinematicsRunsOncePerPoseChange) {
 }
 
 TEST(Instance, TranslationOnTheRootMovesTheWholeMesh) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (const CharacterPtr& c : {loadCourseModel(1), makeBuiltinCharacter("humanoid")}) {
         Instance instance(c);
         Pose pose = Pose::rest(c->skeleton);
@@ -73,6 +75,7 @@ TEST(Instance, SetJointTransformTurnsOnTopOfTheRestRotation) {
 }
 
 TEST(Instance, EachMethodsResultIsKeptApart) {
+    SKIP_WITHOUT_COURSE_DATA();
     Instance instance(loadCourseModel(2));
     instance.setJointTransform(6, 0, 1.4f, 0);  // a twist: LBS and DQS differ
     const std::vector<Vec3> lbs = instance.positions(method("lbs"));

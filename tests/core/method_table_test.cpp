@@ -27,6 +27,7 @@ TEST(MethodTable, IdsAreUniqueAndEveryEntryIsComplete) {
 }
 
 TEST(MethodTable, EveryMethodGivesTheRestMeshInTheRestPose) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (const CharacterPtr& c : {loadCourseModel(1), makeBuiltinCharacter("dog")}) {
         const float diagonal = 2.0f * boundsOf(c->mesh.positions).radius();
         for (const SkinningMethod* m : skinningMethods()) {

@@ -48,6 +48,7 @@ TEST(Skeleton, ForwardKinematicsMatchesHandComputedValues) {
 }
 
 TEST(Skeleton, BindPoseFKTimesInverseBindIsIdentity) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (const Skeleton& sk : {smallTree(), readSkel(courseModel(1) + ".skel")}) {
         AffineList world;
         forwardKinematics(sk, Pose::rest(sk), world);

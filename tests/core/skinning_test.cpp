@@ -38,6 +38,7 @@ TEST(Skinning, HandComputedBlend) {
 }
 
 TEST(Skinning, ZeroPoseReproducesTheBindMesh) {
+    SKIP_WITHOUT_COURSE_DATA();
     Instance posed(model1());
     const auto& bind = model1()->mesh.positions;
     const auto& out = posed.positions();
@@ -47,6 +48,7 @@ TEST(Skinning, ZeroPoseReproducesTheBindMesh) {
 }
 
 TEST(Skinning, RotatingAJointMovesOnlyItsVerticesAndItsDescendants) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = model1();
     const Skeleton& s = c->skeleton;
     for (int joint : {3, 6, 11}) {
@@ -70,6 +72,7 @@ TEST(Skinning, RotatingAJointMovesOnlyItsVerticesAndItsDescendants) {
 }
 
 TEST(Skinning, SingleInfluenceVerticesMoveRigidly) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = model1();
     Instance posed(c);
     posed.setJointTransform(1, 0.2f, 0.1f, -0.3f);
@@ -87,6 +90,7 @@ TEST(Skinning, SingleInfluenceVerticesMoveRigidly) {
 }
 
 TEST(Skinning, InstanceRecomputesOnEveryChange) {
+    SKIP_WITHOUT_COURSE_DATA();
     Instance posed(model1());
     const std::vector<Vec3> first = posed.positions();
     posed.setJointTransform(3, 1.0f, 0, 0);
@@ -100,6 +104,7 @@ TEST(Skinning, InstanceRecomputesOnEveryChange) {
 }
 
 TEST(Skinning, FaceNormalsComeFromTheSkinnedTriangles) {
+    SKIP_WITHOUT_COURSE_DATA();
     // The whole body turns 90 degrees about z at the root: every face normal must be its
     // rest normal turned the same way (computed from the rest mesh, not the skinned one).
     Instance posed(model1());

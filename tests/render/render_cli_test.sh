@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `marionette render` end to end: real binary, real course model, no display (EGL surfaceless).
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 unset DISPLAY WAYLAND_DISPLAY  # prove that no display is needed
 
 "$M" render --help | grep -q -- "--skeleton" && ok || bad "render --help"

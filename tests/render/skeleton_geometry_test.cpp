@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/io/asset_spec.hpp"
+#include "test_support.hpp"
 
 namespace marionette::render {
 namespace {
@@ -50,8 +51,9 @@ TEST(BoneBox, BoneAlongZUsesAnotherHelperAxis) {
 }
 
 TEST(SkeletonSizes, AssignmentSizesOnTheCourseModels) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int n = 1; n <= 4; ++n) {
-        const std::string prefix = std::string(MARIONETTE_COURSE_DATA) + "/Model" + std::to_string(n);
+        const std::string prefix = courseModel(n);
         const CharacterPtr c = loadCharacter(AssetSpec::fromArgument(prefix));
         const SkeletonSizes sizes = skeletonSizes(c->skeleton);
         EXPECT_FLOAT_EQ(sizes.jointRadius, 0.025f) << prefix;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `marionette bench`, end to end: the JSON line and its fields, --model, bad arguments.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 set -o pipefail
 fail() { bad "$@"; }
 

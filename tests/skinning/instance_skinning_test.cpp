@@ -27,6 +27,7 @@ double maxDistance(const std::vector<Vec3>& a, const std::vector<Eigen::Vector3d
 }  // namespace
 
 TEST(InstanceSkinning, HonorsTheSkinningMethod) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = model3();
     Instance posed(c);
     pose(posed);
@@ -46,6 +47,7 @@ TEST(InstanceSkinning, HonorsTheSkinningMethod) {
 }
 
 TEST(InstanceSkinning, VertexNormalsFollowThePose) {
+    SKIP_WITHOUT_COURSE_DATA();
     Instance posed(model3());
     const std::vector<Vec3> bindNormals = posed.vertexNormals();
     posed.setJointTransform(0, 0.0f, 3.14159265f, 0.0f);  // the whole body turns half round y

@@ -105,10 +105,12 @@ Problem randomProblem(int vertices, int influences, int joints) {
 }  // namespace
 
 TEST(KernelsMatchReference, CourseModelsLbs) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), BlendKind::LinearBlend);
 }
 
 TEST(KernelsMatchReference, CourseModelsDqs) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), BlendKind::DualQuaternion);
 }
 
@@ -142,6 +144,7 @@ TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {
 }
 
 TEST(KernelsMatchReference, FastLbsAgreesWithTheAssignmentsReference) {
+    SKIP_WITHOUT_COURSE_DATA();
     const Problem pb = courseProblem(2);
     std::vector<Vec3> fast, plain;
     skinVectors(PackedSkin(pb.positions, {}, pb.weights), BlendKind::LinearBlend, pb.transforms, fast);

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
@@ -23,8 +26,38 @@ void expectInputError(F&& f, int line, const std::string& needle) {
     }
 }
 
-// The prefix of course model n (1..4): MARIONETTE_COURSE_DATA/ModelN.
-inline std::string courseModel(int n) { return std::string(MARIONETTE_COURSE_DATA) + "/Model" + std::to_string(n); }
+// The course models' folder: $MARIONETTE_COURSE_DATA, which CTest sets on every test (from
+// CMake's MARIONETTE_COURSE_DATA, default data/course); data/course when a test binary is run
+// by hand from the repository's root.
+inline std::string courseDataDir() {
+    const char* dir = std::getenv("MARIONETTE_COURSE_DATA");
+    return dir && *dir ? dir : "data/course";
+}
+
+inline bool haveCourseData() {
+    for (int n = 1; n <= 4; ++n)
+        for (const char* ext : {".skel", ".obj", ".attach"})
+            if (!std::filesystem::exists(courseDataDir() + "/Model" + std::to_string(n) + ext)) return false;
+    return true;
+}
+
+inline std::string courseDataMissing() {
+    return "the course models are not in " + courseDataDir() + " (see data/README.md; the course_data test says more)";
+}
+
+// First line of a test that reads the course models: without them it is skipped, and the one
+// course_data test fails instead, saying where they should be.
+#define SKIP_WITHOUT_COURSE_DATA()                                 \
+    do {                                                           \
+        if (!haveCourseData()) GTEST_SKIP() << courseDataMissing(); \
+    } while (0)
+
+// The prefix of course model n (1..4): $MARIONETTE_COURSE_DATA/ModelN. A test that forgot
+// SKIP_WITHOUT_COURSE_DATA still fails with the reason, not with "cannot open file".
+inline std::string courseModel(int n) {
+    if (!haveCourseData()) throw std::runtime_error(courseDataMissing());
+    return courseDataDir() + "/Model" + std::to_string(n);
+}
 
 // Course model n with normalized weights, read once and shared by every test that asks.
 inline marionette::CharacterPtr loadCourseModel(int n) {

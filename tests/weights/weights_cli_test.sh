@@ -2,6 +2,7 @@
 # `marionette weights` and `marionette check` end to end: the real binary on the course
 # models, on built-in characters and on crafted bad rigs.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 
 "$M" --help | grep -q "weights" && ok || bad "top-level --help lists weights"
 "$M" --help | grep -q "check" && ok || bad "top-level --help lists check"
