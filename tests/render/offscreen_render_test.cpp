@@ -3,6 +3,9 @@
 
 #include <epoxy/gl.h>
 
+#include <cstdlib>
+#include <stdexcept>
+
 #include "core/io/asset_spec.hpp"
 #include "core/scene/scene.hpp"
 #include "render/floor_grid.hpp"
@@ -12,6 +15,7 @@
 #include "render/skeleton_geometry.hpp"
 #include "render/weight_colors.hpp"
 #include "test_scene.hpp"
+#include "test_support.hpp"
 
 namespace marionette::render {
 namespace {
@@ -56,13 +60,66 @@ protected:
 OffscreenContext* OffscreenRender::context_ = nullptr;
 Renderer* OffscreenRender::renderer_ = nullptr;
 
-TEST_F(OffscreenRender, TheContextIsCoreProfileOnTheSurfacelessPlatform) {
+// The device platform is tried first (NVIDIA's driver offers one without X); where no
+// device gives a context with a GPU, Mesa's surfaceless platform is used; platform() says
+// which one it got.
+TEST_F(OffscreenRender, TheContextIsCoreProfileOnTheDeviceOrSurfacelessPlatform) {
     GLint mask = 0;
     glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &mask);
     EXPECT_TRUE(mask & GL_CONTEXT_CORE_PROFILE_BIT) << "profile mask " << mask;
     EXPECT_FALSE(mask & GL_CONTEXT_COMPATIBILITY_PROFILE_BIT) << "profile mask " << mask;
     EXPECT_GE(epoxy_gl_version(), 33);
-    EXPECT_EQ(context_->platform(), "surfaceless") << renderer_->glDescription();
+    const std::string platform = context_->platform();
+    const std::vector<std::string>& attempts = context_->attempts();
+    std::string tried;
+    for (const auto& a : attempts) tried += "\n  " + a;
+    ASSERT_FALSE(attempts.empty());
+    EXPECT_TRUE(platform == "device" || platform == "surfaceless") << platform;
+    if (!std::getenv("MARIONETTE_EGL_PLATFORM")) EXPECT_EQ(attempts.front().rfind("device: ", 0), 0u) << tried;
+    EXPECT_EQ(attempts.back().rfind(platform + ": ", 0), 0u) << tried;  // the last one tried is the one used
+    EXPECT_NE(attempts.back().find(": OpenGL "), std::string::npos) << tried;
+    // Mesa's software device is passed over for the surfaceless platform, which is the same.
+    if (platform == "surfaceless" && attempts.front().find("(software)") != std::string::npos)
+        EXPECT_NE(attempts.front().find("passed over"), std::string::npos) << tried;
+}
+
+// Each platform alone, as MARIONETTE_EGL_PLATFORM picks it, draws the same picture. On a
+// machine without a GPU the device platform runs on Mesa's software device, so its code is
+// exercised here too (where EGL has no device platform at all, that half is skipped).
+TEST_F(OffscreenRender, EachPlatformAloneDrawsTheSamePicture) {
+    Instance bar(test::barCharacter());
+    const Image expected = render(bar, bare());
+    for (const char* name : {"device", "surfaceless"}) {
+        ::setenv("MARIONETTE_EGL_PLATFORM", name, 1);
+        try {
+            OffscreenContext context;
+            EXPECT_EQ(context.platform(), name);
+            Renderer renderer;
+            OffscreenFramebuffer fb(kSize, kSize, 1);
+            Scene scene;
+            scene.instances.push_back(bar);
+            renderer.draw(scene, test::frontCamera(), bare(), {0, 0, kSize, kSize});
+            const Image image = fb.read();
+            int differing = 0;
+            for (int y = 0; y < kSize; ++y)
+                for (int x = 0; x < kSize; ++x) differing += test::difference(image.color(x, y), expected.color(x, y)) > 0.02f;
+            EXPECT_LT(differing, kSize * kSize / 200) << name << ": " << renderer.glDescription();
+        } catch (const std::runtime_error& e) {
+            const bool noDevicePlatform = std::string(e.what()).find("EGL has no device platform") != std::string::npos;
+            if (std::string(name) != "device" || !noDevicePlatform) ADD_FAILURE() << name << ": " << e.what();
+        }
+    }
+    ::unsetenv("MARIONETTE_EGL_PLATFORM");
+    context_->makeCurrent();
+    ::setenv("MARIONETTE_EGL_PLATFORM", "vulkan", 1);
+    try {
+        OffscreenContext context;
+        ADD_FAILURE() << "MARIONETTE_EGL_PLATFORM=vulkan was accepted";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("give device or surfaceless"), std::string::npos) << e.what();
+    }
+    ::unsetenv("MARIONETTE_EGL_PLATFORM");
+    context_->makeCurrent();
 }
 
 TEST_F(OffscreenRender, MeshCoversWhereItProjects) {
@@ -279,7 +336,8 @@ TEST_F(OffscreenRender, ColorModesPaintTheWeights) {
 }
 
 TEST_F(OffscreenRender, GpuSkinningAgreesWithTheCpu) {
-    const CharacterPtr model = loadCharacter(AssetSpec::fromArgument(std::string(MARIONETTE_COURSE_DATA) + "/Model1"));
+    SKIP_WITHOUT_COURSE_DATA();
+    const CharacterPtr model = loadCharacter(AssetSpec::fromArgument(courseModel(1)));
     Instance posed(model);
     for (int j = 0; j < model->skeleton.size(); ++j)
         posed.setJointTransform(j, 0.3f * std::sin(1.7f * j), 0.4f * std::cos(0.9f * j), 0.5f * std::sin(2.3f * j + 1));
