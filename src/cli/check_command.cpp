@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/model_options.hpp"
 #include "core/rig/rig_check.hpp"
 
@@ -36,10 +37,11 @@ void run(const CheckArgs& a) {
         for (const auto& f : findings)
             if (f.severity == s) std::printf("%s: %s\n", label(s), f.what.c_str());
     const int serious = countSeverity(findings, Severity::Serious);
-    std::printf("%d serious, %d warnings, %d notes\n", serious, countSeverity(findings, Severity::Warning),
-                countSeverity(findings, Severity::Note));
+    const int warnings = countSeverity(findings, Severity::Warning), notes = countSeverity(findings, Severity::Note);
+    std::printf("%d serious, %d warning%s, %d note%s\n", serious, warnings, warnings == 1 ? "" : "s", notes,
+                notes == 1 ? "" : "s");
     std::fflush(stdout);
-    if (serious > 0) throw CLI::RuntimeError(2);
+    if (serious > 0) throw CLI::RuntimeError(kExitCheckSerious);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "cli/commands.hpp"
+#include "cli/option_values.hpp"
 #include "core/skinning/skinning_method.hpp"
 #include "test_support.hpp"
 
@@ -60,4 +61,23 @@ TEST(CliOptions, EveryTableMethodPosesAndOthersAreRefused) {
     const char* argv[] = {"marionette", "pose", "lamp", "--method", "not-a-method", "-o", out.c_str()};
     EXPECT_THROW(app->parse(7, argv), CLI::ValidationError);
     EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The structured option values: strict, so that a typo is refused, not half read.
+TEST(CliOptions, ImageSizesAreTwoWholeNumbersAroundAnX) {
+    const auto size = cli::parseImageSize("640x480");
+    ASSERT_TRUE(size);
+    EXPECT_EQ(size->width, 640);
+    EXPECT_EQ(size->height, 480);
+    EXPECT_TRUE(cli::parseImageSize("640X480"));
+    for (const char* bad : {"12x", "x480", "640x480x2", "640x+480", " 640x480", "640x480 ", "640*480", "6.4x480", ""})
+        EXPECT_FALSE(cli::parseImageSize(bad)) << "'" << bad << "'";
+}
+
+TEST(CliOptions, NumberListsHaveNoEmptyFields) {
+    const auto v = cli::parseNumberList("10,-2.5,3e1");
+    ASSERT_TRUE(v);
+    EXPECT_EQ(*v, (std::vector<float>{10.0f, -2.5f, 30.0f}));
+    for (const char* bad : {"1,,2", "1,2,", ",1", "", "1, 2", "1,nan", "1,inf", "a,b"})
+        EXPECT_FALSE(cli::parseNumberList(bad)) << "'" << bad << "'";
 }

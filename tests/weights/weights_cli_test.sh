@@ -66,7 +66,7 @@ expect_status "short reference" 1 "short.attach: 10 weight rows, but .*Model1.ob
 expect_status "no output dir" 1 "cannot create" "$M" weights "$C/Model1" -o /nonexistent-dir/x.attach
 
 # check: the course models have nothing serious; crafted defects are found and fail
-expect_status "check Model1" 0 "^0 serious, 1 warnings" "$M" check "$C/Model1"
+expect_status "check Model1" 0 "^0 serious, 1 warning, 1 note$" "$M" check "$C/Model1"
 expect_status "check -k 20" 0 "^0 serious, 0 warnings" "$M" check "$C/Model1" -k 20
 for n in humanoid dog lamp; do expect_status "check $n" 0 "^0 serious" "$M" check "$n"; done
 cp "$C/Model1.obj" "$C/Model1.skel" "$tmp/"
