@@ -9,7 +9,7 @@
 //   - duplicate vertices whose weights differ: the mesh tears open there when posed.
 // Warnings (worth a look, often deliberate):
 //   - more than K influences per vertex (GPU skinning and most engines take 4);
-//   - joints no vertex follows (apart from the root, which .attach cannot weight, and
+//   - joints that move no vertex (apart from the root, which the course files weight nowhere, and
 //     leaves, which are usually end markers: those are notes);
 //   - bones nearly parallel to z (within 0.81 degrees): the assignment draws a bone as a box
 //     turned from z onto the bone with the frame z x d, which is unstable there and undefined
