@@ -12,9 +12,11 @@
 #include "cli/model_options.hpp"
 #include "core/io/asset_spec.hpp"
 #include "core/pose/forward_kinematics.hpp"
+#include "core/skinning/packed_skin.hpp"
 #include "core/skinning/random_rig.hpp"
 #include "core/skinning/scalar_skinning.hpp"
 #include "core/skinning/skinning_method.hpp"
+#include "core/skinning/stream_triad.hpp"
 
 namespace marionette::cli {
 
@@ -114,6 +116,11 @@ void runSkin(const SkinArgs& a) {
     const auto [baseMedian, baseBest] = timeRuns(a.minTime, [&] {
         skinLinearBlendScalar(rig.positions, rig.normals, rig.weights, rig.skinTransforms, pos, normals ? &nor : nullptr);
     });
+    // The memory floor, in the same run: STREAM's triad on as many bytes as one call moves,
+    // on the same threads; the floor is those bytes at that bandwidth.
+    const std::size_t bytes = packedSkin(*character)->bytesPerCall(normals);
+    const TriadResult triad = measureTriad(bytes, pool, a.threads, a.minTime);
+    const double floorSeconds = static_cast<double>(bytes) / triad.bytesPerSecond;
     const double ns = 1e9 / std::max(vertices, 1);
     std::printf("bench skin: %s, %s, %s: %d vertices, %.2f influences (max %d), %d joints, %d thread%s, %s\n",
                 what.c_str(), method.id, normals ? "positions+normals" : "positions only", vertices,
@@ -121,15 +128,22 @@ void runSkin(const SkinArgs& a) {
     std::printf("  %-9s %8.3f ns/vertex median, %8.3f best\n", method.id, fastMedian * ns, fastBest * ns);
     std::printf("  %-9s %8.3f ns/vertex median, %8.3f best (plain scalar LBS loop, 1 thread)\n", "baseline",
                 baseMedian * ns, baseBest * ns);
-    std::printf("  ratio     %8.3fx the baseline's time\n", fastMedian / baseMedian);
+    std::printf("  floor     %8.3f ns/vertex: %.1f bytes a vertex at %.1f GB/s (STREAM triad on %.1f MB, %d thread%s)\n",
+                floorSeconds * ns, static_cast<double>(bytes) / std::max(vertices, 1), triad.bytesPerSecond / 1e9,
+                static_cast<double>(triad.bytes) / 1e6, a.threads, a.threads == 1 ? "" : "s");
+    std::printf("  ratio     %8.3fx the baseline's time, %.3fx the floor\n", fastMedian / baseMedian, fastMedian / floorSeconds);
     if (a.json)
         std::printf(
             "{\"method\":\"%s\",\"ns_per_vertex\":%.4f,\"best_ns_per_vertex\":%.4f,\"baseline_ns_per_vertex\":%.4f,"
             "\"baseline_best_ns_per_vertex\":%.4f,\"ratio\":%.4f,\"vertices\":%d,\"influences\":%d,"
-            "\"mean_influences\":%.3f,\"joints\":%d,\"threads\":%d,\"normals\":%s,\"simd\":\"%s\",\"model\":\"%s\"}\n",
+            "\"mean_influences\":%.3f,\"joints\":%d,\"threads\":%d,\"normals\":%s,\"simd\":\"%s\",\"model\":\"%s\","
+            "\"floor_ns_per_vertex\":%.4f,\"floor_ratio\":%.4f,\"bytes_per_vertex\":%.2f,\"bandwidth_gbs\":%.3f,"
+            "\"best_bandwidth_gbs\":%.3f}\n",
             method.id, fastMedian * ns, fastBest * ns, baseMedian * ns, baseBest * ns,
             fastMedian / baseMedian, vertices, maxInfluences, meanInfluences, joints, a.threads,
-            normals ? "true" : "false", simdLevelName(simd), a.model.empty() ? "" : what.c_str());
+            normals ? "true" : "false", simdLevelName(simd), a.model.empty() ? "" : what.c_str(), floorSeconds * ns,
+            fastMedian / floorSeconds, static_cast<double>(bytes) / std::max(vertices, 1), triad.bytesPerSecond / 1e9,
+            triad.bestBytesPerSecond / 1e9);
 }
 
 void runLoad(const LoadArgs& a) {

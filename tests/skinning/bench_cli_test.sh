@@ -8,7 +8,8 @@ fail() { bad "$@"; }
 out=$("$M" bench skin --vertices 1000 --influences 3 --joints 40 --threads 2 --method dqs --min-time 0 --json) \
   || fail "bench skin exited $?"
 last=$(printf '%s\n' "$out" | tail -n 1)
-for key in ns_per_vertex baseline_ns_per_vertex method vertices influences joints threads; do
+for key in ns_per_vertex baseline_ns_per_vertex method vertices influences joints threads \
+           floor_ns_per_vertex floor_ratio bytes_per_vertex bandwidth_gbs; do
   printf '%s' "$last" | grep -q "\"$key\":" || fail "JSON lacks $key: $last"
 done
 printf '%s' "$last" | grep -q '"method":"dqs"' || fail "method not dqs: $last"
@@ -16,6 +17,14 @@ printf '%s' "$last" | grep -q '"vertices":1000,' || fail "vertices not 1000: $la
 printf '%s' "$last" | grep -q '"joints":40,' || fail "joints not 40: $last"
 printf '%s' "$last" | grep -q '"threads":2,' || fail "threads not 2: $last"
 printf '%s' "$last" | python3 -c 'import json,sys; json.loads(sys.stdin.read())' 2>/dev/null || fail "not JSON: $last"
+# the floor: the bytes a call moves (at least rest positions, normals and both outputs) at the
+# bandwidth the triad measured in the same run, and the kernel's ratio to it
+printf '%s' "$last" | python3 -c '
+import json, sys
+j = json.loads(sys.stdin.read())
+ok = j["floor_ns_per_vertex"] > 0 and j["bandwidth_gbs"] > 0.1 and j["bytes_per_vertex"] >= 48
+ok = ok and abs(j["floor_ratio"] * j["floor_ns_per_vertex"] - j["ns_per_vertex"]) <= 0.01 * j["ns_per_vertex"] + 1e-3
+sys.exit(0 if ok else 1)' || fail "floor fields inconsistent: $last"
 
 out=$("$M" bench skin --model "$C/Model1" --positions-only --min-time 0 --json) || fail "bench --model exited $?"
 last=$(printf '%s\n' "$out" | tail -n 1)

@@ -83,6 +83,15 @@ void PackedSkin::packPositions(std::span<const Vec3> positions, std::vector<floa
     for (int v = 0; v < vertexCount_; ++v) putSoA(out, v, positions[v]);
 }
 
+std::size_t PackedSkin::bytesPerCall(bool withNormals) const {
+    const std::size_t perVertexSet = positions_.size() * sizeof(float);  // one packed x, y, z set
+    const std::size_t output = static_cast<std::size_t>(vertexCount_) * 3 * sizeof(float);
+    std::size_t bytes = perVertexSet + output + joints_.size() * sizeof(std::int32_t) +
+                        weights_.size() * sizeof(float) + blockRow_.size() * sizeof(std::uint32_t);
+    if (withNormals) bytes += perVertexSet + output;
+    return bytes;
+}
+
 std::shared_ptr<const PackedSkin> packedSkin(const Character& c) {
     return c.derived.get<PackedSkin>("packed skin", [&] { return std::make_shared<const PackedSkin>(PackedSkin::fromCharacter(c)); });
 }

@@ -43,6 +43,10 @@ public:
     int requiredJoints() const { return requiredJoints_; }
     // Influence rows over all blocks, times 16: the kernels' work, padding included.
     std::size_t paddedInfluences() const { return joints_.size(); }
+    // The bytes one skinning call must move: every packed array it reads (rest positions,
+    // normals if asked, joints, weights, block rows) and the outputs it writes, counted as
+    // STREAM counts (a written byte once), for the memory floor of `bench skin`.
+    std::size_t bytesPerCall(bool withNormals) const;
 
     const std::vector<std::uint32_t>& blockRows() const { return blockRow_; }
     const std::vector<std::int32_t>& joints() const { return joints_; }

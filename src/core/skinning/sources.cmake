@@ -15,4 +15,5 @@ target_sources(marionette_core PRIVATE
   skinning/kernels/kernels_avx2.cpp
   skinning/kernels/kernels_avx512.cpp
   skinning/random_rig.cpp
+  skinning/stream_triad.cpp
 )

@@ -51,4 +51,10 @@ void skinBlocksSse2(const KernelArgs& args, std::size_t blockBegin, std::size_t 
 void skinBlocksAvx2(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
 void skinBlocksAvx512(const KernelArgs& args, std::size_t blockBegin, std::size_t blockEnd);
 
+// STREAM's triad a[i] = b[i] + s * c[i] at each instruction set's width (stream_triad.cpp).
+using TriadKernel = void (*)(float* a, const float* b, const float* c, float s, std::size_t n);
+void triadSse2(float* a, const float* b, const float* c, float s, std::size_t n);
+void triadAvx2(float* a, const float* b, const float* c, float s, std::size_t n);
+void triadAvx512(float* a, const float* b, const float* c, float s, std::size_t n);
+
 }  // namespace marionette::skinning_detail

@@ -4,7 +4,7 @@
 // Everything here has internal linkage (anonymous namespace) on purpose: each instruction
 // set's file gets its own copy, so no AVX-512 code can leak into another translation unit.
 //
-// S provides: W (lanes), V (float lanes), I (int lanes), load/loadi, set1, zero, add, sub,
+// S provides: W (lanes), V (float lanes), I (int lanes), load/store/loadi, set1, zero, add, sub,
 // mul, fma(a, b, c) = a*b + c, flipSignWhereNegative(w, d) = d < 0 ? -w : w,
 // invSqrtOrZero(x) = x > 0 ? 1/sqrt(x) : 0, and store3(out, n, x, y, z) which writes n
 // vertices as interleaved x y z. A fetch policy F is made once per influence row from its
@@ -156,6 +156,16 @@ void skinBlocksWith(const KernelArgs& a, std::size_t b0, std::size_t b1) {
         if (normals) dualQuaternionBlocks<S, F, true>(a, b0, b1);
         else dualQuaternionBlocks<S, F, false>(a, b0, b1);
     }
+}
+
+// STREAM's triad at this instruction set's width, for the memory floor (stream_triad.hpp):
+// the kernels' own loads and stores, so the floor is what this CPU can stream at all.
+template <class S>
+void triadWith(float* a, const float* b, const float* c, float s, std::size_t n) {
+    const typename S::V sv = S::set1(s);
+    std::size_t i = 0;
+    for (; i + S::W <= n; i += S::W) S::store(a + i, S::fma(sv, S::load(c + i), S::load(b + i)));
+    for (; i < n; ++i) a[i] = b[i] + s * c[i];
 }
 
 }  // namespace

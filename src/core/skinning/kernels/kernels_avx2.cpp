@@ -11,6 +11,7 @@ struct Avx2 {
     using V = __m256;
     using I = __m256i;
     static V load(const float* p) { return _mm256_loadu_ps(p); }
+    static void store(float* p, V v) { _mm256_storeu_ps(p, v); }
     static I loadi(const std::int32_t* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
     static V set1(float x) { return _mm256_set1_ps(x); }
     static V zero() { return _mm256_setzero_ps(); }
@@ -76,5 +77,7 @@ void skinBlocksAvx2(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     else if (a.jointCount <= 8 * kMaxChunks) skinBlocksWith<Avx2, PermuteChunks>(a, b0, b1);
     else skinBlocksWith<Avx2, Gather>(a, b0, b1);
 }
+
+void triadAvx2(float* a, const float* b, const float* c, float s, std::size_t n) { triadWith<Avx2>(a, b, c, s, n); }
 
 }  // namespace marionette::skinning_detail

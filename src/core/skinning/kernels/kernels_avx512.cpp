@@ -11,6 +11,7 @@ struct Avx512 {
     using V = __m512;
     using I = __m512i;
     static V load(const float* p) { return _mm512_loadu_ps(p); }
+    static void store(float* p, V v) { _mm512_storeu_ps(p, v); }
     static I loadi(const std::int32_t* p) { return _mm512_loadu_si512(p); }
     static V set1(float x) { return _mm512_set1_ps(x); }
     static V zero() { return _mm512_setzero_ps(); }
@@ -103,5 +104,7 @@ void skinBlocksAvx512(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     else if (a.jointCount <= 32 * kMaxChunks) skinBlocksWith<Avx512, PermuteChunks>(a, b0, b1);
     else skinBlocksWith<Avx512, Gather>(a, b0, b1);
 }
+
+void triadAvx512(float* a, const float* b, const float* c, float s, std::size_t n) { triadWith<Avx512>(a, b, c, s, n); }
 
 }  // namespace marionette::skinning_detail

@@ -12,6 +12,7 @@ struct Sse2 {
     using V = __m128;
     using I = __m128i;
     static V load(const float* p) { return _mm_loadu_ps(p); }
+    static void store(float* p, V v) { _mm_storeu_ps(p, v); }
     static I loadi(const std::int32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
     static V set1(float x) { return _mm_set1_ps(x); }
     static V zero() { return _mm_setzero_ps(); }
@@ -45,5 +46,7 @@ struct LaneByLane {
 namespace marionette::skinning_detail {
 
 void skinBlocksSse2(const KernelArgs& a, std::size_t b0, std::size_t b1) { skinBlocksWith<Sse2, LaneByLane>(a, b0, b1); }
+
+void triadSse2(float* a, const float* b, const float* c, float s, std::size_t n) { triadWith<Sse2>(a, b, c, s, n); }
 
 }  // namespace marionette::skinning_detail
