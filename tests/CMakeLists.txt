@@ -1,18 +1,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ...)
+# marionette_add_gtest(NAME SOURCES a.cpp ... LIBS lib ... [ENVIRONMENT VAR=value])
 # One GoogleTest executable: linked with gtest_main, the shared helpers of tests/support
 # on its include path, and every TEST registered with CTest on its own. The course data's
 # location comes at run time, in $MARIONETTE_COURSE_DATA (test_support.hpp), not compiled
 # in: the objects are then the same in every checkout, and ccache shares them.
 function(marionette_add_gtest name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;ENVIRONMENT" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  # One more variable (the render tests' ASAN_OPTIONS under the sanitizers) goes in through
+  # ENVIRONMENT_MODIFICATION (VAR=set:value): gtest_discover_tests flattens list-valued
+  # properties, so it cannot be a second entry of ENVIRONMENT.
+  set(more_environment "")
+  if(T_ENVIRONMENT)
+    string(FIND "${T_ENVIRONMENT}" "=" equals)
+    string(SUBSTRING "${T_ENVIRONMENT}" 0 ${equals} variable)
+    math(EXPR after "${equals} + 1")
+    string(SUBSTRING "${T_ENVIRONMENT}" ${after} -1 value)
+    set(more_environment ENVIRONMENT_MODIFICATION "${variable}=set:${value}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES ENVIRONMENT "MARIONETTE_COURSE_DATA=${MARIONETTE_COURSE_DATA}")
+                       PROPERTIES ENVIRONMENT "MARIONETTE_COURSE_DATA=${MARIONETTE_COURSE_DATA}" ${more_environment})
 endfunction()
 
 # marionette_add_shell_test(NAME SCRIPT [ENV VAR=value ...]): a bash test of the real
