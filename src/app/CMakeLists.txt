@@ -12,8 +12,10 @@ add_library(marionette_app_model STATIC
   document/selection.cpp
   document/document.cpp
   document/pose_commands.cpp
+  document/clip_commands.cpp
   document/scene_commands.cpp
   tools/pane_view.cpp
+  tools/rotate_gizmo.cpp
   status_line.cpp
   directory_listing.cpp
   auto_weights_job.cpp

@@ -3,6 +3,7 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>  // ClosePopupsExceptModals: Esc closes an open menu
 
 #include <cmath>
 
@@ -17,7 +18,7 @@ void runViewer(CharacterPtr character, const ViewerOptions& options) {
 
 ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
     : window_(options.width, options.height, "Marionette"),
-      doc_(std::move(character), options.sourceLabel),
+      doc_(std::move(character), options.sourceLabel, options.clip),
       options_(options),
       tools_(makeTools()) {
     const std::vector<Tool*> tools = toolPointers();
@@ -29,6 +30,7 @@ ViewerApp::ViewerApp(CharacterPtr character, const ViewerOptions& options)
     camera_.yaw = 0.5f;
     layoutPanes();
     context().frameScene();
+    doc_.setTime(options.time);
     if (!options.posePath.empty()) {
         if (auto error = doc_.loadPose(0, options.posePath)) status_.error(*error);
         else status_.info("loaded pose " + options.posePath);
@@ -56,6 +58,7 @@ void ViewerApp::installCallbacks() {
     glfwSetWindowUserPointer(w, this);
     glfwSetKeyCallback(w, [](GLFWwindow* w, int key, int, int action, int mods) {
         ViewerApp& app = from(w);
+        if (action == GLFW_PRESS && app.imgui_) app.imgui_->notePress(key);
         if (action != GLFW_RELEASE) app.events_.push_back({InputEvent::Key, key, mods, true, app.cursorX_, app.cursorY_});
         app.framesToDraw_ = 3;
     });
@@ -135,7 +138,11 @@ void ViewerApp::handleInput() {
     for (const InputEvent& e : events) {
         switch (e.kind) {
             case InputEvent::Key: {
-                if (io.WantCaptureKeyboard || modal) break;  // typed into a field, or a dialog is up
+                if (io.WantCaptureKeyboard || modal) break;  // typed into a field, or a dialog is up (it handles Esc)
+                if (e.code == GLFW_KEY_ESCAPE && e.mods == 0) {
+                    escape();
+                    break;
+                }
                 if (routeToTools(e)) break;
                 const auto bound = findKey(keys_, e.code, e.mods);
                 if (!bound) break;
@@ -181,6 +188,17 @@ void ViewerApp::handleInput() {
                 break;
         }
     }
+}
+
+// Esc closes what is open, the innermost first, and does nothing else: an open menu or popup,
+// then whatever a tool is in the middle of (it consumes Esc), then the Help window.
+void ViewerApp::escape() {
+    if (ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+        ImGui::ClosePopupsExceptModals();
+        return;
+    }
+    if (routeToTools({InputEvent::Key, GLFW_KEY_ESCAPE, 0, true, cursorX_, cursorY_})) return;
+    if (helpOpen_) helpOpen_ = false;
 }
 
 void ViewerApp::perform(ViewerAction action) {
@@ -233,8 +251,7 @@ void ViewerApp::run() {
 ScreenRect ViewerApp::sceneArea() const {
     int ww = 1, wh = 1;
     glfwGetWindowSize(window_.handle(), &ww, &wh);
-    return {panelWidth_, menuHeight_, std::max(panelWidth_ + 1.0f, float(ww)),
-            std::max(menuHeight_ + 1.0f, float(wh) - statusHeight_)};
+    return {panelWidth_, menuHeight_, std::max(panelWidth_ + 1.0f, float(ww)), std::max(menuHeight_ + 1.0f, float(wh))};
 }
 
 void ViewerApp::layoutPanes() {

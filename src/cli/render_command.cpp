@@ -1,5 +1,7 @@
-// `marionette render MODEL [--pose POSE] -o OUT.png`: a picture of a posed character, drawn
-// offscreen (EGL, Mesa's surfaceless platform: no display needed) by the viewer's renderer.
+// `marionette render MODEL [--pose POSE | --anim FILE --time T] -o OUT.png`: a picture of a posed
+// character, drawn offscreen (EGL, Mesa's surfaceless platform: no display needed) by the
+// viewer's renderer. With a video name (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays the clip
+// instead (render_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -7,6 +9,10 @@
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
 #include "cli/option_values.hpp"
+#include "cli/psd_option.hpp"
+#include "cli/render_video.hpp"
+#include "core/anim/scene_player.hpp"
+#include "core/io/image_file.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
 #include "render/legend_image.hpp"
@@ -19,10 +25,13 @@ namespace {
 struct RenderArgs {
     ModelOptions model;
     PoseOptions pose;
-    std::string output, size = "800x800", camera, target, colors = "plain", joint, method;
+    PsdOptions psd;
+    VideoOptions video;
+    std::string output, size = "800x800", camera, target, colors = "plain", joint, method, compare;
     std::vector<std::string> select;
     bool skeleton = false, withSkeleton = false, axes = false, noFloor = false, smooth = false, gpu = false;
-    bool compare = false, noLegend = false;
+    bool noLegend = false, noTextures = false;
+    std::string texture;
     int samples = 4, quality = 92;
 };
 
@@ -57,17 +66,67 @@ render::Legend legendFor(const RenderArgs& args, const render::ViewOptions& opti
     return legend;
 }
 
+// --compare's methods: 2 to 4 ids of the method table, comma-separated. What is wrong with
+// `list`, or empty when nothing is (the validator's message).
+std::string compareMethodsError(const std::string& list) {
+    std::stringstream in(list);
+    std::string id;
+    int count = 0;
+    while (std::getline(in, id, ',')) {
+        if (!findSkinningMethod(id)) {
+            std::string ids;
+            for (const std::string& i : skinningMethodIds()) ids += (ids.empty() ? "" : ", ") + i;
+            return "'" + id + "' is not a skinning method (" + ids + ")";
+        }
+        ++count;
+    }
+    if (count < 2 || count > 4) return "'" + list + "': give 2 to 4 methods, e.g. lbs,dqs,cor,mush";
+    return {};
+}
+
+// The methods of a list compareMethodsError let through.
+std::vector<const SkinningMethod*> compareMethods(const std::string& validatedList) {
+    std::vector<const SkinningMethod*> methods;
+    std::stringstream in(validatedList);
+    std::string id;
+    while (std::getline(in, id, ',')) methods.push_back(findSkinningMethod(id));
+    return methods;
+}
+
+// The character with one material, the image at `path`, on every part (render --texture).
+CharacterPtr withTexture(const Character& c, const std::string& path) {
+    if (!c.mesh.hasUvs())
+        throw CLI::ValidationError("--texture", c.name + " has no texture coordinates (UVs) to put '" + path + "' on");
+    auto out = std::make_shared<Character>(c);
+    Material m;
+    m.name = path;
+    m.baseColorTexture = readImageFile(path);
+    out->materials = {m};
+    out->mesh.parts = {MeshPart{"all", 0, std::uint32_t(c.mesh.triangleCount()), 0}};
+    return out;
+}
+
 void run(const RenderArgs& args) {
     const ImageSize size = imageSizeOf(args.size);
+    const bool video = VideoOptions::isVideo(args.output);  // -o's validator let only images and videos through
+    if (video && args.pose.timeGiven())
+        throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
-    const CharacterPtr character = args.model.load();
+    const Asset asset = args.model.loadAsset();
+    CharacterPtr character = pickCharacter(asset, args.model.spec());
+    if (!args.texture.empty()) character = withTexture(*character, args.texture);
     printWarnings(*character);
     Scene scene;
     Instance& instance = scene.instances.emplace_back(character);
     instance.method = &methodFromId(args.method);
-    instance.setPose(args.pose.resolve(*character));
+    if (video) instance.animation = {args.pose.chooseClip(asset, character).clip, 0.0f, args.pose.loop};
+    else instance.setPose(args.pose.resolve(asset, character));
+    instance.setCorrectives(args.psd.load(character));
+    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.pose.loop) : std::vector<float>{};
+    const std::vector<const SkinningMethod*> panes =
+        args.compare.empty() ? std::vector<const SkinningMethod*>{} : compareMethods(args.compare);
 
     if (!args.joint.empty()) {
         options.heatJoint = jointFromArgument(character->skeleton, args.joint, "--joint");
@@ -78,6 +137,7 @@ void run(const RenderArgs& args) {
     options.showSkeleton = args.skeleton || args.withSkeleton;
     options.showAxes = args.axes;
     options.showFloor = !args.noFloor;
+    options.showTextures = !args.noTextures;
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
@@ -92,39 +152,38 @@ void run(const RenderArgs& args) {
 
     // Frame the rest pose and the pose together: the character stays where it would be
     // unposed, and a raised limb still fits.
-    const int views = args.compare ? 2 : 1;
+    const int views = panes.empty() ? 1 : static_cast<int>(panes.size());
     const render::Viewport first{0, 0, width / views, height};
     render::OrbitCamera camera;
     camera.yaw = 0.35f;
     camera.pitch = 0.15f;
-    camera.frame(merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
+    // A video frames every pose it plays (the rest pose is never shown in it).
+    camera.frame(video ? animationBounds(scene, frameTimes) : merge(sceneRestBounds(scene), scenePosedBounds(scene)), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) {
         const std::vector<float> p = numbersOf(args.target);
         camera.target = Vec3(p[0], p[1], p[2]);
     }
 
-    framebuffer.bind();
-    // --compare: the same pose under the first two methods of the table, side by side:
-    // LBS's candy-wrapper and lost volume next to DQS.
-    const auto methods = skinningMethods();
-    if (args.compare) {
-        for (int i = 0; i < 2; ++i) {
-            options.methodOverride = methods[i];
-            const int x0 = i * width / 2, x1 = (i + 1) * width / 2;
+    const auto picture = [&] {
+        framebuffer.bind();
+        // --compare: the same pose and camera under 2 to 4 methods, side by side, each pane
+        // captioned (LBS's candy wrapper next to DQS, CoR, delta mush).
+        for (int i = 0; i < views; ++i) {
+            if (!panes.empty()) options.methodOverride = panes[i];
+            const int x0 = i * width / views, x1 = (i + 1) * width / views;
             renderer.draw(scene, camera, options, {x0, 0, x1 - x0, height});
         }
-    } else {
-        renderer.draw(scene, camera, options, first);
-    }
-    render::Image image = framebuffer.read();
-    if (args.compare) {
+        render::Image image = framebuffer.read();
         const int margin = std::max(4, height / 60);
-        for (int i = 0; i < 2; ++i) render::drawCaption(image, i * width / 2 + margin, margin, methods[i]->shortLabel);
-    }
-    // The legend goes beside the picture, in the background's darker color, never over the character.
-    image = render::withLegend(image, legend, options.backgroundBottom, legendMaxWidth(size.width));
-    render::writeImage(args.output, image, args.quality);
+        for (int i = 0; i < static_cast<int>(panes.size()); ++i)
+            render::drawCaption(image, i * width / views + margin, margin, panes[i]->shortLabel);
+        // The legend goes beside the picture, in the background's darker color, never over the
+        // character. A video keeps the first frame's legend: every frame has the same size.
+        return render::withLegend(image, legend, options.backgroundBottom, legendMaxWidth(size.width));
+    };
+    if (video) return writeVideo(args.output, scene, frameTimes, args.video.fps, picture);
+    render::writeImage(args.output, picture(), args.quality);
 }
 
 // --camera's third number, the distance, must be positive.
@@ -138,14 +197,20 @@ CLI::Validator positiveDistance() {
         "", "positive distance");
 }
 
-// -o: the image type comes from the extension.
-CLI::Validator imagePath() {
+// -o: the type comes from the extension: an image, or a video (render_video.hpp).
+CLI::Validator outputPath() {
     return CLI::Validator(
         [](std::string& path) -> std::string {
-            if (render::isSupportedImagePath(path)) return {};
-            return "'" + path + "': the image type comes from the extension: .png, .jpg or .jpeg";
+            if (render::isSupportedImagePath(path) || VideoOptions::isVideo(path)) return {};
+            return "'" + path + "': the type comes from the extension: .png, .jpg or .jpeg, "
+                   "or a video: .mp4, .gif, or numbered frames NAME%04d.png";
         },
-        "", "image path");
+        "", "image or video path");
+}
+
+// --compare: 2 to 4 methods of the table.
+CLI::Validator methodList() {
+    return CLI::Validator([](std::string& list) { return compareMethodsError(list); }, "", "methods");
 }
 
 }  // namespace
@@ -155,7 +220,11 @@ void addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     args->model.add(*cmd);
     args->pose.add(*cmd);
-    cmd->add_option("-o,--output", args->output, "Output image: .png, .jpg or .jpeg")->required()->check(imagePath());
+    args->video.add(*cmd);
+    cmd->add_option("-o,--output", args->output,
+                    "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
+        ->required()
+        ->check(outputPath());
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (a legend, if any, is inside it)")
         ->capture_default_str()
         ->check(imageSizeValidator({1, 1}, 16384));
@@ -170,8 +239,17 @@ void addRenderCommand(CLI::App& app) {
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
+    cmd->add_flag("--no-textures", args->noTextures, "Draw every mesh in the plain clay color: no materials, no textures");
+    cmd->add_option("--texture", args->texture, "An image (PNG, JPEG, ...) to put on the character instead of its materials "
+                                                "(it needs texture coordinates)");
     addMethodOption(*cmd, args->method);
-    cmd->add_flag("--compare", args->compare, "LBS (left) and DQS (right) side by side in one image");
+    cmd->add_option("--compare", args->compare,
+                    "Methods side by side, 2 to 4 panes with the same pose and camera, each labeled: a comma list "
+                    "(e.g. lbs,dqs,cor,mush; alone: lbs,dqs)")
+        ->expected(0, 1)
+        ->default_str("lbs,dqs")
+        ->check(methodList());
+    args->psd.add(*cmd);
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
     std::string colorsHelp = "Mesh colors:";
     for (const auto& m : render::colorModes()) colorsHelp += std::string(" ") + m.id + " (" + m.help + ");";

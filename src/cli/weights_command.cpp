@@ -9,6 +9,8 @@
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
 #include "core/io/course/attach_reader.hpp"
+#include "core/io/format_registry.hpp"
+#include "core/io/rest_binding.hpp"
 #include "core/weights/bone_heat.hpp"
 #include "core/weights/weight_agreement.hpp"
 
@@ -57,19 +59,35 @@ private:
 void run(const WeightsArgs& a) {
     AssetSpec spec = a.model.spec();
     spec.weightsOptional = true;  // bone heat needs only the skeleton and the mesh
-    const CharacterPtr in = loadCharacter(spec);
+    const AssetWriter* writer = findAssetWriter(a.output);
+    const bool wholeCharacter = writer && std::string(writer->id) == "gltf";
+    if (!wholeCharacter && lowerExtension(a.output) != ".attach")
+        throw CLI::ValidationError("--output", "'" + a.output + "': .attach (the weights), or .glb or .gltf (the character with them)");
+    // Bone heat needs the mesh where the skeleton's rest pose is: a file bound in another
+    // pose (glTF, FBX) is rebound to its rest pose first (the skinned rest pose is the same).
+    const CharacterPtr in = boundAtRest(loadCharacter(spec));
     if (!in->hasMesh()) throw std::invalid_argument(spec.describe() + ": no mesh to weight (give --mesh or a MODEL prefix)");
     ProgressBar bar(a.progress);
     BoneHeatOptions options = a.heat;
     options.progress = [&bar](float f) { bar.update(f); };
     // The .attach format has columns for file joints 1..N-1 only: file joint 0, whichever
     // joint that is, cannot be written, so it must get no weight before rows are normalized.
-    options.unweightedJoint = 0;
+    // glTF keeps every joint's weights.
+    if (!wholeCharacter) options.unweightedJoint = 0;
     const auto start = std::chrono::steady_clock::now();
     BoneHeatResult result = computeBoneHeatWeights(in->skeleton, in->mesh, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     bar.update(1.0f);
-    writeAttach(a.output, result.weights, in->skeleton.size());
+    if (wholeCharacter) {
+        auto out = std::make_shared<Character>(*in);
+        out->weights = result.weights;
+        Asset asset;
+        asset.source = spec.describe();
+        asset.characters.push_back(std::move(out));
+        writer->write(asset, a.output, {});
+    } else {
+        writeAttach(a.output, result.weights, in->skeleton.size());
+    }
 
     const SkinWeights& w = result.weights;
     std::printf("wrote %s: %d vertices, %d joints, up to %d influences per vertex, computed in %.3f s\n",
@@ -98,7 +116,7 @@ void addWeightsCommand(CLI::App& app) {
     auto* cmd = app.add_subcommand("weights", "Compute skinning weights automatically (bone heat diffusion) and write .attach");
     auto a = std::make_shared<WeightsArgs>();
     a->model.add(*cmd);
-    cmd->add_option("-o,--output", a->output, "Output weights (.attach)")->required();
+    cmd->add_option("-o,--output", a->output, "Output: .attach (the weights), or .glb/.gltf (the character with its new weights)")->required();
     cmd->add_option("--max-influences,-k", a->heat.maxInfluences,
                     "Keep at most this many joints per vertex (the limit `check` warns above, by default)")
         ->capture_default_str()

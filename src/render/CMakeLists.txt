@@ -7,6 +7,7 @@ add_library(marionette_render STATIC
   camera.cpp
   view_options.cpp
   color_modes.cpp
+  strain_colors.cpp
   weight_colors.cpp
   legend_image.cpp
   skeleton_geometry.cpp
@@ -18,6 +19,8 @@ add_library(marionette_render STATIC
   floor_grid.cpp
   gpu_skinning.cpp
   character_buffers.cpp
+  texture_cache.cpp
   renderer.cpp
+  pick_ray.cpp
 )
 target_link_libraries(marionette_render PUBLIC marionette_core PRIVATE PkgConfig::EPOXY PkgConfig::STB)

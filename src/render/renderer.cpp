@@ -14,6 +14,7 @@
 #include "render/primitives.hpp"
 #include "render/shaders.hpp"
 #include "render/skeleton_geometry.hpp"
+#include "render/texture_cache.hpp"
 #include "render/weight_colors.hpp"
 
 namespace marionette::render {
@@ -36,6 +37,7 @@ struct Renderer::Impl {
     GpuPrimitive cube{unitCube()};
     GpuPrimitive sphere{unitSphere()};
     FloorGrid floor;
+    TextureCache textures;
     unsigned emptyVao = 0;
 
     // GPU buffers per character, kept while the character lives; the weak pointer tells a
@@ -54,6 +56,8 @@ struct Renderer::Impl {
             p->set("uInfluenceWeights", int(kUnitWeights));
             p->set("uJointData", int(kUnitJointData));
         }
+        mesh.use();
+        mesh.set("uBaseColorTexture", int(kUnitBaseColor));
     }
     ~Impl() {
         glDeleteVertexArrays(1, &emptyVao);
@@ -92,8 +96,9 @@ struct Renderer::Impl {
     int prepareMesh(const Instance& instance, CharacterBuffers& buffers, const SkinningMethod& method,
                     SkinningDevice device, bool wantNormals) {
         const GpuSkinningVariant* gpu = findGpuSkinningVariant(method.gpuVariant);
-        if (device == SkinningDevice::Gpu && gpu && buffers.gpuSkinnable()) {
-            buffers.useRestPositions(instance.skinTransforms(), *gpu);
+        // Pose-space correctives change the rest mesh per pose: those skin on the CPU.
+        if (device == SkinningDevice::Gpu && gpu && buffers.gpuSkinnable() && !instance.correctives()) {
+            buffers.useRestPositions(instance.character(), instance.skinTransforms(), *gpu);
             return gpu->shaderMode;
         }
         buffers.useSkinnedPositions(instance.positions(method), wantNormals ? &instance.vertexNormals(method) : nullptr);
@@ -124,7 +129,7 @@ struct Renderer::Impl {
         const std::span<const Vec3> posed =
             mode.dependsOnPose ? std::span<const Vec3>(instance.positions(method)) : std::span<const Vec3>();
         buffers.useColors(mode, {c, posed, options.effectiveHeatJoint(index), options.meshColor},
-                          instance.poseRevision());
+                          instance.poseRevision(), posed.data());  // the skinned mesh: one per instance and method
         mesh.use();
         mesh.set("uViewProjection", viewProjection);
         mesh.set("uView", view);
@@ -133,7 +138,24 @@ struct Renderer::Impl {
         mesh.set("uFlat", options.shading == Shading::Flat ? 1 : 0);
         mesh.set("uLightDirection", Vec3(options.lightDirection.normalized()));
         buffers.bindTextures();
-        buffers.drawTriangles();
+        // Part by part: with textures shown and plain colors, each part in its material.
+        const bool materials = options.showTextures && options.colorMode == ColorMode::Plain;
+        for (const DrawRange& range : buffers.ranges()) {
+            const bool own = materials && range.material >= 0 && range.material < int(c.materials.size());
+            mesh.set("uMaterial", own ? 1 : 0);
+            if (own) {
+                const Material& m = c.materials[std::size_t(range.material)];
+                mesh.set("uBaseColor", m.baseColor);
+                const unsigned texture = c.mesh.hasUvs() ? textures.textureFor(m.baseColorTexture) : 0;
+                mesh.set("uTextured", texture ? 1 : 0);
+                if (texture) {
+                    glActiveTexture(GLenum(GL_TEXTURE0 + kUnitBaseColor));
+                    glBindTexture(GL_TEXTURE_2D, texture);
+                    glActiveTexture(GL_TEXTURE0);
+                }
+            }
+            buffers.drawRange(range);
+        }
     }
 
     void drawSolid(const GpuPrimitive& shape, const Mat4& modelView, const Vec3& color) {
@@ -247,11 +269,17 @@ void Renderer::draw(const Scene& scene, const OrbitCamera& camera, const ViewOpt
     if (options.showMesh)
         for (int i = 0; i < scene.size(); ++i)
             if (scene.instances[i].visible) d.drawMesh(scene.instances[i], i, view, viewProjection, options);
-    if (options.showSkeleton) {
+    // A character without a mesh (a BVH's, a .skel alone) shows as its skeleton, a stick figure.
+    bool bare = false;
+    for (const Instance& i : scene.instances) bare = bare || (i.visible && !i.character().hasMesh());
+    if (options.showSkeleton || bare) {
         // Over a mesh the skeleton would be hidden inside it: draw it on top (an x-ray).
-        if (options.showMesh) glClear(GL_DEPTH_BUFFER_BIT);
-        for (int i = 0; i < scene.size(); ++i)
-            if (scene.instances[i].visible) d.drawSkeleton(scene.instances[i], i, view, projection, options);
+        if (options.showMesh && options.showSkeleton) glClear(GL_DEPTH_BUFFER_BIT);
+        for (int i = 0; i < scene.size(); ++i) {
+            const Instance& instance = scene.instances[i];
+            if (instance.visible && (options.showSkeleton || !instance.character().hasMesh()))
+                d.drawSkeleton(instance, i, view, projection, options);
+        }
     }
     glBindVertexArray(0);
     glUseProgram(0);

@@ -18,6 +18,7 @@ enum class ColorMode {
     WeightHeat,      // one joint's weights as a heat map (ViewOptions::heatJoint)
     DominantJoint,   // each vertex the hue of the joint with its largest weight
     InfluenceCount,  // how many joints move each vertex
+    Strain,          // each vertex's edge-length strain in the pose (a heat map)
 };
 
 enum class Shading { Flat, Smooth };
@@ -35,6 +36,9 @@ struct ViewOptions {
     Shading shading = Shading::Flat;
 
     ColorMode colorMode = ColorMode::Plain;
+    // In the plain color mode, the parts' materials (base color factor and texture) instead
+    // of meshColor; false shows every mesh in meshColor (the viewer's `t`, render --no-textures).
+    bool showTextures = true;
     // WeightHeat's joint; -1: the first selected joint of each instance (or joint 0).
     int heatJoint = -1;
 

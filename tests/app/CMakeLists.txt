@@ -12,11 +12,15 @@ marionette_add_gtest(app_tests
     directory_listing_test.cpp
     auto_weights_job_test.cpp
     slider_format_test.cpp
+    clip_commands_test.cpp
+    rotate_gizmo_test.cpp
   LIBS marionette_app_model)
 
 marionette_add_gtest(viewer_tools_tests
   SOURCES tools_test.cpp
   LIBS marionette_app)
+# The Pose tool (picking, rotate gizmo, IK drags) through the same interface.
+marionette_add_gtest(pose_tool_tests SOURCES pose_tool_test.cpp LIBS marionette_app)
 
 # The window itself: needs Xvfb, xdotool and ImageMagick (scripts/install-deps.sh test).
 # Other window tests source window_lib.sh the same way (see the top of that file).
@@ -24,4 +28,21 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
   ENV RUN_VIEWER=${PROJECT_SOURCE_DIR}/scripts/run-viewer.sh)
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
-set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+
+# The panel and state as a new user meets them (Esc, messages, sizes, replacing files, a
+# 200,000-joint chain).
+marionette_add_shell_test(viewer_panel ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel_test.sh)
+set_tests_properties(viewer_panel PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+
+# The timeline in the window (keys, playback, curves, keyframe files), on the same helpers.
+marionette_add_shell_test(timeline_window ${CMAKE_CURRENT_SOURCE_DIR}/timeline_window_test.sh
+  ENV ANIM_DATA=${PROJECT_SOURCE_DIR}/tests/anim/data)
+set_tests_properties(timeline_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+# The mesh IK tool in the real window (tests/meshik has its other tests).
+marionette_add_shell_test(meshik_window ${CMAKE_CURRENT_SOURCE_DIR}/meshik_window_test.sh)
+set_tests_properties(meshik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+
+# The Pose tool's window test: picking, an IK drag of the hand, Ctrl+Z, a pinned foot.
+marionette_add_shell_test(ik_window ${CMAKE_CURRENT_SOURCE_DIR}/ik_window_test.sh)
+set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
