@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/model_options.hpp"
 #include "core/builtin/builtin_limits.hpp"
 #include "core/ik/ik_solver.hpp"
@@ -172,10 +173,10 @@ void run(const IkArgs& args) {
     if (args.json) std::printf("%s\n", json.c_str());
     if (missed > 0) {
         std::fprintf(stderr,
-                     "marionette ik: %d of %zu effectors not within %s of their targets (out of reach, or held by "
+                     "marionette: ik: %d of %zu effectors not within %s of their targets (out of reach, or held by "
                      "limits or pins); wrote the closest pose to %s\n",
                      missed, problem.goals.size(), number(tolerance).c_str(), args.output.c_str());
-        throw CLI::RuntimeError(3);
+        throw CLI::RuntimeError(kExitUnreachable);
     }
 }
 

@@ -83,7 +83,7 @@ ClipChoice PoseOptions::chooseClip(const Asset& model, const CharacterPtr& chara
     choice.clip = clipOnto(picked, file.characters.front()->skeleton, character->skeleton, &report);
     choice.retargeted = choice.clip != picked;
     if (choice.retargeted)
-        std::fprintf(stderr, "note: %s's clip '%s' retargeted onto %s by joint names: %d of %d joints driven (hip height ratio %s)\n",
+        std::fprintf(stderr, "marionette: note: %s's clip '%s' retargeted onto %s by joint names: %d of %d joints driven (hip height ratio %s)\n",
                      anim.c_str(), picked->name.c_str(), character->name.c_str(), report.drivenJoints, character->skeleton.size(),
                      shortest(report.heightRatio).c_str());
     return choice;

@@ -2,6 +2,7 @@
 # The deformers end to end: `metrics`, `sweep`, `render --compare` and `--colors strain`,
 # `--psd` in `pose` and `render`, CoR's fallback count in `info`; real binary, course model.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 unset DISPLAY WAYLAND_DISPLAY
 
 # A bent knee and a twisted forearm (course joint 6 is a knee, 13 an elbow).
@@ -69,12 +70,18 @@ expect_fail "sweep: unwritable" "x.png" "$M" sweep "$C/Model1" --joint 13 --axis
 "$M" render "$C/Model1" --pose "$tmp/bend.pose" --compare cor,mush,lbs --size 300x200 -o "$tmp/three.png" && ok \
   || bad "render --compare 3"
 "$M" render "$C/Model1" --size 128x64 --compare --gpu -o "$tmp/two.png" && ok || bad "render --compare alone: lbs,dqs"
-expect_fail "compare one" "2 to 4" "$M" render "$C/Model1" --compare lbs -o "$tmp/x.png"
-expect_fail "compare five" "2 to 4" "$M" render "$C/Model1" --compare lbs,dqs,cor,mush,lbs -o "$tmp/x.png"
-expect_fail "compare unknown" "'xyz' is not a skinning method" "$M" render "$C/Model1" --compare lbs,xyz -o "$tmp/x.png"
+expect_status "compare one" 64 "^marionette: --compare: .*2 to 4" "$M" render "$C/Model1" --compare lbs -o "$tmp/x.png"
+expect_status "compare five" 64 "^marionette: --compare: .*2 to 4" "$M" render "$C/Model1" --compare lbs,dqs,cor,mush,lbs -o "$tmp/x.png"
+expect_status "compare unknown" 64 "^marionette: --compare: 'xyz' is not a skinning method" "$M" render "$C/Model1" --compare lbs,xyz -o "$tmp/x.png"
 # --colors strain: a heat map with a legend beside it; at rest all of it the cold end.
-"$M" render "$C/Model1" --pose "$tmp/bend.pose" --colors strain --size 200x200 -o "$tmp/strain.png" && ok || bad "strain"
-w=$(png_size "$tmp/strain.png"); [ "${w%x*}" -gt 200 ] && ok || bad "strain legend: got $w"
+# The legend is inside --size (the image is the size asked for, and wide enough for it), so
+# it shows as a difference from the picture without one, and nothing is said.
+"$M" render "$C/Model1" --pose "$tmp/bend.pose" --colors strain --size 400x200 -o "$tmp/strain.png" 2>"$tmp/err" && ok || bad "strain"
+[ -s "$tmp/err" ] && { bad "strain: a legend that fits said something:"; cat "$tmp/err"; } || ok
+w=$(png_size "$tmp/strain.png"); [ "$w" = "400x200" ] && ok || bad "strain legend: got $w, expected 400x200"
+"$M" render "$C/Model1" --pose "$tmp/bend.pose" --colors strain --size 400x200 --no-legend -o "$tmp/strain-bare.png" \
+  && ok || bad "strain without a legend"
+cmp -s "$tmp/strain.png" "$tmp/strain-bare.png" && bad "strain: the legend is missing" || ok
 "$M" render "$C/Model1" --pose "$tmp/bend.pose" --colors strain --method cor --size 200x200 --no-legend -o "$tmp/strain-cor.png" \
   && ok || bad "strain under cor"
 "$M" render "$C/Model1" --pose "$tmp/bend.pose" --colors strain --size 200x200 --no-legend -o "$tmp/strain-lbs.png" && ok || bad "strain"

@@ -4,6 +4,7 @@
 # and the errors. Every glTF written here is left in $MARIONETTE_GLTF_EXPORTS for the
 # validator test.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 W=${WRITE_TEST_GLTF:?WRITE_TEST_GLTF must name the test file writer}
 EX=${MARIONETTE_GLTF_EXPORTS:-$tmp/exports}
 mkdir -p "$EX" "$tmp/in"
@@ -90,9 +91,9 @@ expect_fail "course refuses a rest scale" "'Head' has the rest scale \(1, 1.1, 0
 
 # errors: the file and a JSON pointer; a broken binary; no partial output
 sed '0,/"count": 4/s//"count": 900/' "$tmp/in/two-skins.gltf" >"$tmp/bad.gltf"
-expect_fail "count past the view" "^$tmp/bad.gltf: /accessors/0: count 900 exceeds its buffer view \(4 elements\)$" "$M" info "$tmp/bad.gltf"
+expect_fail "count past the view" "^marionette: $tmp/bad.gltf: /accessors/0: count 900 exceeds its buffer view \(4 elements\)$" "$M" info "$tmp/bad.gltf"
 head -c 300 "$tmp/m1.glb" >"$tmp/cut.glb"
-expect_fail "truncated glb" "^$tmp/cut.glb: " "$M" info "$tmp/cut.glb"
+expect_fail "truncated glb" "^marionette: $tmp/cut.glb: " "$M" info "$tmp/cut.glb"
 expect_fail "unknown output format" "the format comes from the extension" "$M" convert "$C/Model1" "$tmp/m1.ply"
 expect_fail "unknown --format" "'ply' is not a format Marionette writes" "$M" convert "$C/Model1" "$tmp/m1" --format ply
 echo "old" >"$tmp/keep.glb"

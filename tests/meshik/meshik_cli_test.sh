@@ -2,6 +2,7 @@
 # `marionette meshik` end to end: examples from OBJ files and from poses, handles met, a
 # frozen region held, the JSON report, and bad input (file:line, exit 1, nothing written).
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 
 "$M" --help | grep -q "meshik" && ok || bad "top-level --help lists meshik"
 "$M" meshik --help | grep -q -- "--example-poses" && ok || bad "meshik --help"
@@ -88,10 +89,10 @@ expect_status "example with other triangles" 1 "flipped.obj: triangle 0 is .* in
   "$M" meshik --rest "$tmp/rest.obj" --examples "$tmp/flipped.obj" --handles "$tmp/h.txt" -o "$tmp/never.obj"
 expect_status "bad pose" 1 "nothing.pose: cannot open" \
   "$M" meshik "$C/Model1" --example-poses "$tmp/nothing.pose" --handles "$tmp/h.txt" -o "$tmp/never.obj"
-expect_status "rest and MODEL" 105 "replace MODEL" "$M" meshik "$C/Model1" "${ex[@]}" --handles "$tmp/h.txt" -o "$tmp/never.obj"
-expect_status "no examples" 105 "give --rest REST.obj --examples" "$M" meshik "$C/Model1" --handles "$tmp/h.txt" -o "$tmp/never.obj"
-expect_status "examples without rest" 105 "give --rest" "$M" meshik --examples "$tmp/rest.obj" --handles "$tmp/h.txt" -o "$tmp/never.obj"
-expect_status "no handles option" 106 "handles" "$M" meshik "${ex[@]}" -o "$tmp/never.obj"
+expect_status "rest and MODEL" 64 "replace MODEL" "$M" meshik "$C/Model1" "${ex[@]}" --handles "$tmp/h.txt" -o "$tmp/never.obj"
+expect_status "no examples" 64 "give --rest REST.obj --examples" "$M" meshik "$C/Model1" --handles "$tmp/h.txt" -o "$tmp/never.obj"
+expect_status "examples without rest" 64 "give --rest" "$M" meshik --examples "$tmp/rest.obj" --handles "$tmp/h.txt" -o "$tmp/never.obj"
+expect_status "no handles option" 64 "handles" "$M" meshik "${ex[@]}" -o "$tmp/never.obj"
 [ -e "$tmp/never.obj" ] && bad "an output was written despite an error" || ok
 cp "$tmp/out.obj" "$tmp/keep.obj"
 printf '1 0 0\n' >"$tmp/bad-h.txt"
