@@ -40,10 +40,14 @@ png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{print $3*256+$4 "x" $7*256+$8}'; 
 # no_leftovers NAME DIR: no temporary file of an atomic write is left in DIR.
 no_leftovers() { ls "$2" | grep -q '\.tmp\.' && bad "$1: temporary files left behind" || ok; }
 
+# have_course_data: true when the course models are in $C (for a test that checks a part
+# of its work on them and the rest on other files).
+have_course_data() { [ -n "$C" ] && [ -r "$C/Model1.skel" ] && [ -r "$C/Model4.attach" ]; }
+
 # needs_course_data: skips the whole test (exit 77, which CTest reports as skipped) when the
 # course models are not in $C; the course_data test says where they should be.
 needs_course_data() {
-  [ -n "$C" ] && [ -r "$C/Model1.skel" ] && [ -r "$C/Model4.attach" ] && return 0
+  have_course_data && return 0
   echo "skipped: the course models are not in '${C}' (see data/README.md and the course_data test)"
   exit 77
 }

@@ -3,6 +3,7 @@
 # render; BVH motion and its stick figure; retarget; videos (frame count and size through
 # ffprobe); errors with file:line and nothing half-written.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 D=${ANIM_DATA:?ANIM_DATA must name tests/anim/data}
 unset DISPLAY WAYLAND_DISPLAY
 

@@ -156,6 +156,7 @@ TEST(KeysFile, WritesAtomically) {
 }
 
 TEST(KeysFile, LoadsThroughTheRegistryAsClipsOnly) {
+    SKIP_WITHOUT_COURSE_DATA();
     const auto dir = std::filesystem::temp_directory_path() / ("keys_asset_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     const std::string path = (dir / "wave.keys").string();

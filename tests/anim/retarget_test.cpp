@@ -72,6 +72,7 @@ Skeleton armRig(bool aPose, float hip) {
 }  // namespace
 
 TEST(Retarget, OntoItsOwnSkeletonIsTheIdentity) {
+    SKIP_WITHOUT_COURSE_DATA();
     const Skeleton& s = loadCourseModel(1)->skeleton;
     const Clip clip = busyClip(s, 4);
     RetargetReport report;

@@ -6,6 +6,7 @@
 # file gets a weight in the panel.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
 source "$(dirname "$0")/window_lib.sh"
+needs_course_data
 under_xvfb "$@"
 
 # Model1: one closed surface (the built-in characters are separate tubes, which mesh IK

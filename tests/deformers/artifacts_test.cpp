@@ -55,6 +55,7 @@ void expectRestGivesRest(const Character& c, const std::string& name) {
 }  // namespace
 
 TEST(Artifacts, EveryMethodGivesTheRestMeshAtRest) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int model = 1; model <= 4; ++model) expectRestGivesRest(*loadCourseModel(model), "Model" + std::to_string(model));
     expectRestGivesRest(*arm(), "tube rig");
 }

@@ -217,6 +217,7 @@ TEST(CorCenters, CachedOnTheCharacterWithAPackedCopy) {
 }
 
 TEST(CorKernel, MatchesTheReferenceOnTheCourseModels) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int model = 1; model <= 4; ++model) {
         const CharacterPtr c = loadCourseModel(model);
         Pose pose = Pose::rest(c->skeleton);

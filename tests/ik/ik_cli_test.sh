@@ -70,13 +70,15 @@ expect_fail "limits and no limits" "excludes" \
   "$M" ik humanoid -e l_wrist -t "$target" --limits "$tmp/locked.limits" --no-limits -o "$tmp/x.pose"
 
 # A course model from a start pose; a target as `joints` prints it.
-printf '0 0 0\n0 0 0\n0 0 0\n0.8 0 0\n0 0 0\n0 0.5 0\n' >"$tmp/start.pose"
-t=$(pos "$C/Model1" "$tmp/start.pose" 7)
-expect_status "course model" 0 "reached" "$M" ik "$C/Model1" -e 7 -t "$t" -o "$tmp/m.pose"
-d=$(dist "$(pos "$C/Model1" "$tmp/m.pose" 7)" "$t")
-within "$d" 0.0000665 && ok || bad "course model: $d from the target"
-expect_status "course model from a start pose" 0 "reached" \
-  "$M" ik "$C/Model1" --pose "$tmp/start.pose" -e 7 -t "$(pos "$C/Model1" "" 7)" --solver ccd -o "$tmp/m2.pose"
+if have_course_data; then
+  printf '0 0 0\n0 0 0\n0 0 0\n0.8 0 0\n0 0 0\n0 0.5 0\n' >"$tmp/start.pose"
+  t=$(pos "$C/Model1" "$tmp/start.pose" 7)
+  expect_status "course model" 0 "reached" "$M" ik "$C/Model1" -e 7 -t "$t" -o "$tmp/m.pose"
+  d=$(dist "$(pos "$C/Model1" "$tmp/m.pose" 7)" "$t")
+  within "$d" 0.0000665 && ok || bad "course model: $d from the target"
+  expect_status "course model from a start pose" 0 "reached" \
+    "$M" ik "$C/Model1" --pose "$tmp/start.pose" -e 7 -t "$(pos "$C/Model1" "" 7)" --solver ccd -o "$tmp/m2.pose"
+fi
 
 # Bad arguments.
 expect_fail "no target" "target" "$M" ik humanoid -e l_wrist -o "$tmp/x.pose"

@@ -141,7 +141,7 @@ TEST(BuiltinLimits, EveryBuiltInHasLimitsThatHoldItsRestPose) {
             EXPECT_EQ(l->excessDegrees(j, c->skeleton.joint(j).rest.rotation), 0.0) << name << " " << j;
     }
     // A course model is not a built-in, whatever its name.
-    EXPECT_FALSE(builtinLimits(*loadCourseModel(1)).has_value());
+    if (haveCourseData()) EXPECT_FALSE(builtinLimits(*loadCourseModel(1)).has_value());
     EXPECT_TRUE(builtinLimitsText("Model1").empty());
 }
 

@@ -103,7 +103,10 @@ TEST(PickingPixels, ClicksOnTheHumanoidPickTheJointDrawnThere) {
     checkPicksAgainstPixels(makeBuiltinCharacter("humanoid"), "humanoid");
 }
 
-TEST(PickingPixels, ClicksOnACourseModelPickTheJointDrawnThere) { checkPicksAgainstPixels(loadCourseModel(2), "Model2"); }
+TEST(PickingPixels, ClicksOnACourseModelPickTheJointDrawnThere) {
+    SKIP_WITHOUT_COURSE_DATA();
+    checkPicksAgainstPixels(loadCourseModel(2), "Model2");
+}
 
 }  // namespace
 }  // namespace marionette

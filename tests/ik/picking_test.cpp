@@ -70,6 +70,7 @@ void expectSameHitsAsEveryTriangle(const TriangleBvh& bvh, const std::vector<Vec
 }
 
 TEST(TriangleBvh, FindsTheNearestHitAsEveryTriangleWouldBeforeAndAfterARefit) {
+    SKIP_WITHOUT_COURSE_DATA();
     std::mt19937 rng(4);
     const CharacterPtr c = loadCourseModel(1);
     Instance instance(c);

@@ -77,6 +77,7 @@ void expectSameSkinning(const CharacterPtr& a, const CharacterPtr& b, double tol
 }  // namespace
 
 TEST(GltfRoundTrip, CourseToGltfToCourse) {
+    SKIP_WITHOUT_COURSE_DATA();
     for (int model = 1; model <= 4; ++model) {
         SCOPED_TRACE(model);
         const CharacterPtr course = loadCourseModel(model);

@@ -3,6 +3,7 @@
 # built-ins, the hand-made test files converted, posed rigs, new weights, and everything
 # the other tests exported into $MARIONETTE_GLTF_EXPORTS. 0 errors and 0 warnings each.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
+needs_course_data
 W=${WRITE_TEST_GLTF:?}
 EX=${MARIONETTE_GLTF_EXPORTS:?}
 "${INSTALL_VALIDATOR:?}" "${VALIDATOR_DIR:?}" || { bad "cannot install the glTF validator"; finish gltf_validator; exit 1; }

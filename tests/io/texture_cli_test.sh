@@ -23,8 +23,10 @@ for y in 100 60; do green "$tmp/green-off.png" 100 $y && bad "--no-textures: pix
 [ "$(pixel "$tmp/own.png" 100 100)" != "$(pixel "$tmp/plain.png" 100 100)" ] && ok || bad "the glb's own texture does not show"
 [ "$(pixel "$tmp/plain.png" 100 100)" = "$(pixel "$tmp/green-off.png" 100 100)" ] && ok || bad "--no-textures differs between a glb and its built-in"
 
-expect_fail "--texture without UVs" "Model1 has no texture coordinates \(UVs\)" "$M" render "$C/Model1" --texture "$tmp/green.png" -o "$tmp/x.png"
-[ -e "$tmp/x.png" ] && bad "a refused render wrote its picture" || ok
+if have_course_data; then
+  expect_fail "--texture without UVs" "Model1 has no texture coordinates \(UVs\)" "$M" render "$C/Model1" --texture "$tmp/green.png" -o "$tmp/x.png"
+  [ -e "$tmp/x.png" ] && bad "a refused render wrote its picture" || ok
+fi
 echo "not an image" >"$tmp/bad.png"
 expect_fail "--texture that is no image" "$tmp/bad.png" "$M" render humanoid --texture "$tmp/bad.png" -o "$tmp/y.png"
 finish texture_cli

@@ -257,6 +257,7 @@ TEST(MeshIkSolver, OneExampleIsTheDeformationTransferSolve) {
 // Examples from a course character's skinned poses; handles taken from a skinned pose
 // halfway between them. The skeleton is not used by the solve.
 TEST(MeshIkSolver, AHalfwayPoseOfACourseModelFromItsHandles) {
+    SKIP_WITHOUT_COURSE_DATA();
     const CharacterPtr c = loadCourseModel(1);
     const auto examples = examplesFromPoses(c, std::vector<Pose>{model1Pose(*c, 0.0f), model1Pose(*c, 1.0f)},
                                             {"rest", "stride"}, method("lbs"));
