@@ -42,10 +42,14 @@ MESA_DRIVER := $(wildcard /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so)
 $(ASAN_BUILD)/build.ninja:
 	CC=clang CXX=clang++ cmake -S . -B $(ASAN_BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMARIONETTE_SANITIZE=ON $(CMAKE_FLAGS)
 
+# The window tests (label "window": the viewer under Xvfb, minutes each) run in `make test`;
+# under the sanitizers they would double CI's time, so they run here only with
+# ASAN_CTEST_ARGS= (empty).
+ASAN_CTEST_ARGS ?= -LE window
 test-asan: deps-asan $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && LD_PRELOAD=$(MESA_DRIVER) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
-	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS)
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) $(ASAN_CTEST_ARGS)
 
 # The libFuzzer targets (fuzz/): builds them, then runs each for FUZZ_SECONDS, seeded with
 # fuzz/corpus, the regression corpus and the course files (see fuzz/run.sh, docs/robustness.md).

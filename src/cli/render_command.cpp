@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "cli/option_values.hpp"
 #include "cli/psd_option.hpp"
 #include "cli/render_video.hpp"
 #include "cli/scene_source.hpp"
@@ -35,68 +36,61 @@ struct RenderArgs {
     int samples = 4, quality = 92;
 };
 
-void parseSize(const std::string& text, int& width, int& height) {
-    char x = 0, extra = 0;
-    std::istringstream in(text);
-    if (!(in >> width >> x >> height) || (x != 'x' && x != 'X') || (in >> extra) || width < 1 || height < 1 ||
-        width > 16384 || height > 16384)
-        throw CLI::ValidationError("--size", "'" + text + "' is not WIDTHxHEIGHT with each 1..16384 (e.g. 800x600)");
-}
-
-// YAW,PITCH[,DISTANCE]: degrees, degrees, scene units.
+// YAW,PITCH[,DISTANCE]: degrees, degrees, scene units (validated by numberListValidator).
 void applyCamera(const std::string& text, render::OrbitCamera& camera) {
-    std::istringstream in(text);
-    float values[3] = {0, 0, 0};
-    int count = 0;
-    std::string field;
-    while (std::getline(in, field, ',')) {
-        std::size_t used = 0;
-        float v = 0;
-        try {
-            v = std::stof(field, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (count == 3 || used == 0 || used != field.size() || !std::isfinite(v))
-            throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE] (degrees, degrees, units)");
-        values[count++] = v;
-    }
-    if (count < 2) throw CLI::ValidationError("--camera", "'" + text + "' is not YAW,PITCH[,DISTANCE]");
+    const std::vector<float> values = numbersOf(text);
     camera.yaw = values[0] * 3.14159265f / 180.0f;
     camera.pitch = std::clamp(values[1], -89.0f, 89.0f) * 3.14159265f / 180.0f;
-    if (count == 3) {
-        if (values[2] <= 0) throw CLI::ValidationError("--camera", "the distance must be positive");
-        camera.distance = values[2];
+    if (values.size() == 3) camera.distance = values[2];
+}
+
+// The legend beside the picture, if any: it takes its width out of the requested size, so
+// the image is exactly --size, and at most this share of it (its text gets smaller first).
+constexpr int kLegendMaxPercent = 40;
+int legendMaxWidth(int imageWidth) { return imageWidth * kLegendMaxPercent / 100; }
+
+// Empty when none is wanted, or when even its smallest text does not fit (then said, once).
+render::Legend legendFor(const RenderArgs& args, const render::ViewOptions& options, const Character& character,
+                         const Instance& instance, int width, int height) {
+    // In the skeleton view only the joint spheres carry colors (their hues), so only the
+    // joint legends apply there.
+    const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
+    if (args.noLegend || !colorsShown) return {};
+    render::Legend legend = render::colorModeInfo(options.colorMode)
+                                .legend({character, instance.positions(), options.effectiveHeatJoint(0), options.meshColor});
+    const int panel = render::legendPanelWidth(legend, height, legendMaxWidth(width));
+    if (panel > legendMaxWidth(width)) {
+        std::fprintf(stderr, "marionette: warning: --size %dx%d leaves no room for the legend (%d pixels wide): drawn "
+                             "without it (--no-legend leaves it out without this warning)\n", width, height, panel);
+        return {};
     }
+    return legend;
 }
 
-// X,Y,Z: the point the camera orbits and looks at.
-Vec3 parseTarget(const std::string& text) {
-    std::istringstream in(text);
-    Vec3 p;
-    char comma1 = 0, comma2 = 0, extra = 0;
-    if (!(in >> p.x() >> comma1 >> p.y() >> comma2 >> p.z()) || comma1 != ',' || comma2 != ',' || (in >> extra) ||
-        !p.allFinite())
-        throw CLI::ValidationError("--target", "'" + text + "' is not X,Y,Z");
-    return p;
-}
-
-// --compare's methods: 2 to 4 ids of the method table, comma-separated.
-std::vector<const SkinningMethod*> compareMethods(const std::string& list) {
-    std::vector<const SkinningMethod*> methods;
+// --compare's methods: 2 to 4 ids of the method table, comma-separated. What is wrong with
+// `list`, or empty when nothing is (the validator's message).
+std::string compareMethodsError(const std::string& list) {
     std::stringstream in(list);
     std::string id;
+    int count = 0;
     while (std::getline(in, id, ',')) {
-        const SkinningMethod* m = findSkinningMethod(id);
-        if (!m) throw CLI::ValidationError("--compare", "'" + id + "' is not a skinning method (" + [] {
+        if (!findSkinningMethod(id)) {
             std::string ids;
             for (const std::string& i : skinningMethodIds()) ids += (ids.empty() ? "" : ", ") + i;
-            return ids;
-        }() + ")");
-        methods.push_back(m);
+            return "'" + id + "' is not a skinning method (" + ids + ")";
+        }
+        ++count;
     }
-    if (methods.size() < 2 || methods.size() > 4)
-        throw CLI::ValidationError("--compare", "'" + list + "': give 2 to 4 methods, e.g. lbs,dqs,cor,mush");
+    if (count < 2 || count > 4) return "'" + list + "': give 2 to 4 methods, e.g. lbs,dqs,cor,mush";
+    return {};
+}
+
+// The methods of a list compareMethodsError let through.
+std::vector<const SkinningMethod*> compareMethods(const std::string& validatedList) {
+    std::vector<const SkinningMethod*> methods;
+    std::stringstream in(validatedList);
+    std::string id;
+    while (std::getline(in, id, ',')) methods.push_back(findSkinningMethod(id));
     return methods;
 }
 
@@ -114,17 +108,17 @@ CharacterPtr withTexture(const Character& c, const std::string& path) {
 }
 
 void run(const RenderArgs& args) {
-    int width = 0, height = 0;
-    parseSize(args.size, width, height);
-    const bool video = VideoOptions::isVideo(args.output);
-    if (!video && !render::isSupportedImagePath(args.output))
-        throw CLI::ValidationError("--output", "'" + args.output + "': the type comes from the extension: .png, .jpg or .jpeg, "
-                                   "or a video: .mp4, .gif, or numbered frames NAME%04d.png");
+    const ImageSize size = imageSizeOf(args.size);
+    const bool video = VideoOptions::isVideo(args.output);  // -o's validator let only images and videos through
+    if (video && args.source.pose.timeGiven())
+        throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
     render::ViewOptions options;
     options.colorMode = render::findColorMode(args.colors)->mode;  // CLI11 checked the name against the table
 
     AssetCache cache;
-    Scene scene = args.source.load(cache);
+    SceneSource source = args.source;
+    source.playsClip = video;
+    Scene scene = source.load(cache);
     render::applySceneSettings(scene.settings, options);
     if (scene.empty() && (!args.joint.empty() || !args.select.empty()))
         throw CLI::ValidationError("--joint", "the scene has no instance to pick joints on");
@@ -139,8 +133,6 @@ void run(const RenderArgs& args) {
         textured.setPose(scene.instances[0].pose());
         scene.instances[0] = std::move(textured);
     }
-    if (video && args.source.pose.timeGiven())
-        throw CLI::ValidationError("--time", "a video plays the clip from --from to --to; --time picks a single pose for a picture");
     if (video) {
         Instance& instance = scene.instances[0];
         const Asset& asset = cache.asset(args.source.model.spec());
@@ -165,6 +157,12 @@ void run(const RenderArgs& args) {
     options.shading = args.smooth ? render::Shading::Smooth : render::Shading::Flat;
     options.skinningDevice = args.gpu ? render::SkinningDevice::Gpu : render::SkinningDevice::Cpu;
 
+    // The legend's panel comes out of the requested width: the image is exactly --size.
+    const render::Legend legend =
+        character ? legendFor(args, options, *character, scene.instances[0], size.width, size.height) : render::Legend{};
+    const int width = size.width - render::legendPanelWidth(legend, size.height, legendMaxWidth(size.width));
+    const int height = size.height;
+
     render::OffscreenContext context;
     render::OffscreenFramebuffer framebuffer(width, height, args.samples);
     render::Renderer renderer;
@@ -177,7 +175,10 @@ void run(const RenderArgs& args) {
     // A video frames every pose it plays (the rest pose is never shown in it).
     if (video) camera.frame(animationBounds(scene, frameTimes), first.aspect());
     if (!args.camera.empty()) applyCamera(args.camera, camera);
-    if (!args.target.empty()) camera.target = parseTarget(args.target);
+    if (!args.target.empty()) {
+        const std::vector<float> p = numbersOf(args.target);
+        camera.target = Vec3(p[0], p[1], p[2]);
+    }
 
     const auto picture = [&] {
         framebuffer.bind();
@@ -192,21 +193,41 @@ void run(const RenderArgs& args) {
         const int margin = std::max(4, height / 60);
         for (int i = 0; i < static_cast<int>(panes.size()); ++i)
             render::drawCaption(image, i * width / views + margin, margin, panes[i]->shortLabel);
-        // The legend goes beside the picture, in the background's darker color, never over the character.
-        // In the skeleton view only the joint spheres carry colors (their hues), so only the
-        // joint legends apply there.
-        const bool colorsShown = options.showMesh || render::colorModeInfo(options.colorMode).jointHues;
-        if (!args.noLegend && colorsShown && character)
-            image = render::withLegend(
-                image,
-                render::colorModeInfo(options.colorMode)
-                    .legend({*character, scene.instances[0].positions(), options.effectiveHeatJoint(0), options.meshColor}),
-                options.backgroundBottom);
-        return image;
+        // The legend goes beside the picture, in the background's darker color, never over the
+        // character. A video keeps the first frame's legend: every frame has the same size.
+        return render::withLegend(image, legend, options.backgroundBottom, legendMaxWidth(size.width));
     };
     if (video) return writeVideo(args.output, scene, frameTimes, args.video.fps, picture);
     render::writeImage(args.output, picture(), args.quality);
 }
+
+// --camera's third number, the distance, must be positive.
+CLI::Validator positiveDistance() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            const auto values = parseNumberList(text);
+            if (values && values->size() == 3 && !((*values)[2] > 0.0f)) return "'" + text + "': the distance must be positive";
+            return {};
+        },
+        "", "positive distance");
+}
+
+// -o: the type comes from the extension: an image, or a video (render_video.hpp).
+CLI::Validator outputPath() {
+    return CLI::Validator(
+        [](std::string& path) -> std::string {
+            if (render::isSupportedImagePath(path) || VideoOptions::isVideo(path)) return {};
+            return "'" + path + "': the type comes from the extension: .png, .jpg or .jpeg, "
+                   "or a video: .mp4, .gif, or numbered frames NAME%04d.png";
+        },
+        "", "image or video path");
+}
+
+// --compare: 2 to 4 methods of the table.
+CLI::Validator methodList() {
+    return CLI::Validator([](std::string& list) { return compareMethodsError(list); }, "", "methods");
+}
+
 }  // namespace
 
 void addRenderCommand(CLI::App& app) {
@@ -217,14 +238,19 @@ void addRenderCommand(CLI::App& app) {
     args->video.add(*cmd);
     cmd->add_option("-o,--output", args->output,
                     "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
-        ->required();
-    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+        ->required()
+        ->check(outputPath());
+    cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (a legend, if any, is inside it)")
+        ->capture_default_str()
+        ->check(imageSizeValidator({1, 1}, 16384));
     cmd->add_flag("--skeleton", args->skeleton, "Draw the skeleton (joint spheres, bone boxes) instead of the mesh");
     cmd->add_flag("--with-skeleton", args->withSkeleton, "Draw the skeleton over the mesh");
     cmd->add_option("--camera", args->camera,
                     "YAW,PITCH[,DISTANCE]: orbit angles in degrees about the character (0,0 looks along -Z), "
-                    "distance in model units (default: frame the character)");
-    cmd->add_option("--target", args->target, "X,Y,Z: the point the camera looks at (default: the character's center)");
+                    "distance in model units (default: frame the character)")
+        ->check(numberListValidator(2, 3, "YAW,PITCH[,DISTANCE]") & positiveDistance());
+    cmd->add_option("--target", args->target, "X,Y,Z: the point the camera looks at (default: the character's center)")
+        ->check(numberListValidator(3, 3, "X,Y,Z"));
     cmd->add_flag("--axes", args->axes, "Draw the world axes (X red, Y green, Z blue)");
     cmd->add_flag("--no-floor", args->noFloor, "Leave out the floor grid");
     cmd->add_flag("--smooth", args->smooth, "Smooth shading (default: flat, per-face normals)");
@@ -235,7 +261,8 @@ void addRenderCommand(CLI::App& app) {
                     "Methods side by side, 2 to 4 panes with the same pose and camera, each labeled: a comma list "
                     "(e.g. lbs,dqs,cor,mush; alone: lbs,dqs)")
         ->expected(0, 1)
-        ->default_str("lbs,dqs");
+        ->default_str("lbs,dqs")
+        ->check(methodList());
     args->psd.add(*cmd);
     cmd->add_flag("--gpu", args->gpu, "Skin in the vertex shader instead of on the CPU");
     std::string colorsHelp = "Mesh colors:";

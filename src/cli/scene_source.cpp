@@ -55,7 +55,7 @@ Scene SceneSource::load(AssetCache& cache) const {
         printWarnings(*character);
         Instance& instance = scene.instances.emplace_back(character);
         instance.source.model = first.model;
-        instance.setPose(pose.resolve(asset, character));
+        if (!playsClip) instance.setPose(pose.resolve(asset, character));
         if (pose.given()) {
             instance.source.pose = pose.pose;
             instance.source.poseRevision = instance.poseRevision();

@@ -24,6 +24,9 @@ struct SceneSource {
     std::vector<std::string> moreModels;  // MODEL2 ...: beside MODEL
     bool shadows = false, noShadows = false, reflection = false, noReflection = false;
     std::string light;  // --light X,Y,Z: the way the key light shines
+    // A video: the first MODEL plays --anim's clip from its start, so load() poses nothing
+    // from it (no --time needed); the caller sets Instance::animation.
+    bool playsClip = false;
 
     // MODEL [MODEL2 ...], the model options, --pose, --method, the floor switches and --light.
     // required: as ModelOptions::add.

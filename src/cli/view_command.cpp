@@ -3,14 +3,18 @@
 // several MODELs stand side by side; a scene file (S.scene) opens as its scene.
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 #include "app/gl_window.hpp"
 #include "app/viewer.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/model_options.hpp"
 #include "cli/scene_source.hpp"
+#include "cli/option_values.hpp"
+#include "core/io/format_registry.hpp"
 
 namespace marionette::cli {
 
@@ -21,17 +25,11 @@ struct ViewArgs {
     std::string size = "1280x800";
 };
 
-void parseSize(const std::string& text, int& width, int& height) {
-    char x = 0;
-    char rest = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &width, &x, &height, &rest) != 3 || (x != 'x' && x != 'X') ||
-        width < 200 || height < 150 || width > 16384 || height > 16384)
-        throw std::invalid_argument("--size " + text + ": expected WxH, e.g. 1280x800 (at least 200x150)");
-}
-
 void runView(const ViewArgs& args) {
     app::ViewerOptions options;
-    parseSize(args.size, options.width, options.height);
+    const ImageSize size = imageSizeOf(args.size);
+    options.width = size.width;
+    options.height = size.height;
     options.sourceLabel = args.source.describe();
     // Load before opening a window: a bad file is a `file:line: what` on stderr and exit 1.
     // A --pose file is the exception: the viewer loads it, and says in the window if it is bad.
@@ -54,9 +52,24 @@ void runView(const ViewArgs& args) {
     }
 }
 
+// `marionette frobnicate`: a word that is neither a subcommand nor anything a model can be
+// (no file, no course prefix, no built-in). A path (with a '/') stays a model, whose error
+// says which file is missing.
+void refuseUnknownWord(const CLI::App& app, const std::string& word) {
+    if (word.empty() || word.find('/') != std::string::npos || std::filesystem::exists(word)) return;
+    if (findAssetFormat(AssetSpec::fromArgument(word))) return;
+    std::string commands, models;
+    for (const CLI::App* sub : app.get_subcommands({})) commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    for (const AssetFormat& f : assetFormats()) models += std::string("\n  ") + f.description;
+    throw UsageError("no such subcommand or model '" + word + "'\nsubcommands: " + commands +
+                     "\nmodels:" + models + "\nRun 'marionette --help' for more.");
+}
+
 void addViewOptions(CLI::App& cmd, ViewArgs& args) {
     args.source.add(cmd, false);
-    cmd.add_option("--size", args.size, "Window size WxH")->capture_default_str();
+    cmd.add_option("--size", args.size, "Window size WIDTHxHEIGHT")
+        ->capture_default_str()
+        ->check(imageSizeValidator({200, 150}, 16384));
 }
 
 }  // namespace
@@ -71,7 +84,9 @@ void addViewerCommands(CLI::App& app) {
     auto bareArgs = std::make_shared<ViewArgs>();
     addViewOptions(app, *bareArgs);
     app.final_callback([&app, bareArgs] {
-        if (app.get_subcommands().empty()) runView(*bareArgs);
+        if (!app.get_subcommands().empty()) return;
+        refuseUnknownWord(app, bareArgs->source.model.model);
+        runView(*bareArgs);
     });
 }
 

@@ -11,6 +11,7 @@ marionette_add_gtest(app_tests
     status_line_test.cpp
     directory_listing_test.cpp
     auto_weights_job_test.cpp
+    slider_format_test.cpp
     clip_commands_test.cpp
     rotate_gizmo_test.cpp
   LIBS marionette_app_model)
@@ -27,25 +28,25 @@ marionette_add_shell_test(viewer_window ${CMAKE_CURRENT_SOURCE_DIR}/viewer_windo
   ENV RUN_VIEWER=${PROJECT_SOURCE_DIR}/scripts/run-viewer.sh)
 # Several windows at once would fight over the CPU and make each one slow, not wrong;
 # it still runs alone to keep the rest of `make test` quick.
-set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+set_tests_properties(viewer_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS window)
 
 # The panel and state as a new user meets them (Esc, messages, sizes, replacing files, a
 # 200,000-joint chain).
 marionette_add_shell_test(viewer_panel ${CMAKE_CURRENT_SOURCE_DIR}/viewer_panel_test.sh)
-set_tests_properties(viewer_panel PROPERTIES RUN_SERIAL TRUE TIMEOUT 900)
+set_tests_properties(viewer_panel PROPERTIES RUN_SERIAL TRUE TIMEOUT 900 LABELS window)
 
 # The timeline in the window (keys, playback, curves, keyframe files), on the same helpers.
 marionette_add_shell_test(timeline_window ${CMAKE_CURRENT_SOURCE_DIR}/timeline_window_test.sh
   ENV ANIM_DATA=${PROJECT_SOURCE_DIR}/tests/anim/data)
-set_tests_properties(timeline_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(timeline_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
 # The mesh IK tool in the real window (tests/meshik has its other tests).
 marionette_add_shell_test(meshik_window ${CMAKE_CURRENT_SOURCE_DIR}/meshik_window_test.sh)
-set_tests_properties(meshik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(meshik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
 
 # The Pose tool's window test: picking, an IK drag of the hand, Ctrl+Z, a pinned foot.
 marionette_add_shell_test(ik_window ${CMAKE_CURRENT_SOURCE_DIR}/ik_window_test.sh)
-set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
 
 # The Scene tool (outliner, light, shadows, reflection, scene files) in the real window.
 marionette_add_shell_test(scene_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_window_test.sh)
-set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)

@@ -6,12 +6,13 @@
 # file gets a weight in the panel.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
 source "$(dirname "$0")/window_lib.sh"
+needs_course_data
 under_xvfb "$@"
 
 # Model1: one closed surface (the built-in characters are separate tubes, which mesh IK
 # moves piece by piece).
 start_viewer "$C/Model1" || exit 1
-press m
+press e
 wait_for '^state meshik on' && ok || bad "m did not turn mesh IK on"
 wait_for '^state meshik:bounds ' || bad "no mesh bounds"
 read -r x0 y0 x1 y1 <<<"$(state meshik:bounds)"

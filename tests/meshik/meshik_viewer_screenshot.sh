@@ -31,7 +31,7 @@ box() {  # MODIFIERS X0 Y0 X1 Y1
 }
 
 start_viewer "$C/Model1" || exit 1
-press m
+press e
 wait_for '^state meshik on' || exit 1
 settle
 # Collapse the Joints section (its header is the panel's first, at the top left) so the

@@ -60,7 +60,10 @@ Document::Document(CharacterPtr character, std::string sourceLabel, ClipPtr clip
 Document::Document(Scene scene, std::string sourceLabel)
     : state_(sceneState(std::move(scene), std::move(sourceLabel))) {
     for (const Instance& i : state_.scene.instances)
-        if (i.animation.clip) return resample();
+        if (i.animation.clip) {
+            resample();
+            return;
+        }
 }
 
 int Document::activeInstance() const {

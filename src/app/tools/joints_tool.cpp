@@ -16,6 +16,7 @@
 #include <map>
 
 #include "app/document/pose_commands.hpp"
+#include "app/slider_format.hpp"
 #include "app/tools/tool.hpp"
 
 namespace marionette::app {
@@ -234,7 +235,7 @@ private:
             for (int axis = 0; axis < 3; ++axis) {
                 ImGui::SetNextItemWidth(-20);
                 float value = forDisplay(e[axis]);
-                const bool changed = ImGui::SliderFloat(kAxes[axis], &value, -kPi, kPi, "%.3f rad");
+                const bool changed = ImGui::SliderFloat(kAxes[axis], &value, -kPi, kPi, angleSliderFormat(value));
                 // One drag (or one typed value) is one gesture, however many frames it lasts.
                 if (ImGui::IsItemActivated()) {
                     doc.sealHistory();

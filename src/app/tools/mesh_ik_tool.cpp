@@ -38,7 +38,7 @@ namespace {
 enum Action { Toggle };
 
 const KeyBinding kKeys[] = {
-    {GLFW_KEY_M, 0, Toggle, "m", "mesh IK: click and drag vertices (on/off)"},
+    {GLFW_KEY_E, 0, Toggle, "e", "mesh IK: click and drag vertices (on/off)"},
 };
 
 constexpr float kPickRadius = 10.0f;  // window units
@@ -104,7 +104,7 @@ public:
 
     void drawMenu(ToolContext&, Menu menu) override {
         if (menu != Menu::Tools) return;
-        ImGui::MenuItem("Mesh IK: drag vertices", "m", &on_);
+        ImGui::MenuItem("Mesh IK: drag vertices", "e", &on_);
     }
 
     void update(ToolContext& ctx) override {
@@ -166,7 +166,7 @@ public:
             ImGui::TextDisabled("the active instance has no mesh");
             return;
         }
-        ImGui::Checkbox("Drag vertices (m)", &on_);
+        ImGui::Checkbox("Drag vertices (e)", &on_);
         ctx.probe.item("meshik:enable");
         ImGui::SameLine();
         ImGui::TextDisabled("(?)");

@@ -15,6 +15,7 @@ target_sources(marionette_core PRIVATE
   skinning/kernels/kernels_avx2.cpp
   skinning/kernels/kernels_avx512.cpp
   skinning/random_rig.cpp
+  skinning/stream_triad.cpp
   skinning/cor_method.cpp
   skinning/cor_centers.cpp
   skinning/mush_method.cpp
