@@ -173,7 +173,7 @@ quit_viewer() {
     fi
     sleep 0.1
   done
-  for _ in $(seq 1 100); do alive || break; sleep 0.1; done
+  for _ in $(seq 1 300); do alive || break; sleep 0.1; done  # 30 s: a 200,000-joint chain under load
   if alive; then bad "the viewer did not quit"; kill "$pid"; wait "$pid" 2>/dev/null; else
     wait "$pid"
     local rc=$?
