@@ -12,6 +12,7 @@
 #include "render/gpu_skinning.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/renderer.hpp"
+#include "render_test_fixture.hpp"
 #include "render/skeleton_geometry.hpp"
 #include "render/weight_colors.hpp"
 #include "test_scene.hpp"
@@ -22,16 +23,8 @@ namespace {
 
 constexpr int kSize = 200;
 
-class OffscreenRender : public ::testing::Test {
+class OffscreenRender : public RenderTest {
 protected:
-    static void SetUpTestSuite() {
-        context_ = new OffscreenContext();
-        renderer_ = new Renderer();
-    }
-    static void TearDownTestSuite() {
-        delete renderer_;
-        delete context_;
-    }
 
     // A picture of `scene` with `options`, from the front camera; no multisampling, so
     // edges are exact.
@@ -54,11 +47,7 @@ protected:
     }
     static bool isBackground(const Vec3& c) { return c.maxCoeff() < 0.02f; }
 
-    static OffscreenContext* context_;
-    static Renderer* renderer_;
 };
-OffscreenContext* OffscreenRender::context_ = nullptr;
-Renderer* OffscreenRender::renderer_ = nullptr;
 
 // The device platform is tried first (NVIDIA's driver offers one without X); where no
 // device gives a context with a GPU, Mesa's surfaceless platform is used; platform() says

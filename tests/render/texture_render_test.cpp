@@ -7,6 +7,7 @@
 #include "core/scene/scene.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/renderer.hpp"
+#include "render_test_fixture.hpp"
 #include "test_scene.hpp"
 
 namespace marionette::render {
@@ -56,16 +57,8 @@ CharacterPtr quad(bool perCorner, const Vec4& factor = Vec4::Ones()) {
     return c;
 }
 
-class TextureRender : public ::testing::Test {
+class TextureRender : public RenderTest {
 protected:
-    static void SetUpTestSuite() {
-        context_ = new OffscreenContext();
-        renderer_ = new Renderer();
-    }
-    static void TearDownTestSuite() {
-        delete renderer_;
-        delete context_;
-    }
     static OrbitCamera camera() {
         OrbitCamera camera;
         camera.target = Vec3::Zero();
@@ -95,11 +88,7 @@ protected:
         EXPECT_LT(test::difference(hueAt(image, p), want), 0.12f) << what << ": " << hueAt(image, p).transpose();
     }
 
-    static OffscreenContext* context_;
-    static Renderer* renderer_;
 };
-OffscreenContext* TextureRender::context_ = nullptr;
-Renderer* TextureRender::renderer_ = nullptr;
 
 const Vec3 kRed(1, 0, 0), kGreen(0, 1, 0), kBlue(0, 0, 1), kWhite(1, 1, 1);
 

@@ -10,6 +10,7 @@
 #include "render/floor_reflection.hpp"
 #include "render/offscreen_context.hpp"
 #include "render/renderer.hpp"
+#include "render_test_fixture.hpp"
 #include "render/scene_view.hpp"
 #include "render/shadow_map.hpp"
 #include "test_support.hpp"
@@ -58,16 +59,8 @@ float brightness(const Vec3& c) { return c.sum() / 3.0f; }
 // How much redder than it is green or blue.
 float redness(const Vec3& c) { return c.x() - std::max(c.y(), c.z()); }
 
-class SceneRender : public ::testing::Test {
+class SceneRender : public RenderTest {
 protected:
-    static void SetUpTestSuite() {
-        context_ = new OffscreenContext();
-        renderer_ = new Renderer();
-    }
-    static void TearDownTestSuite() {
-        delete renderer_;
-        delete context_;
-    }
 
     Image render(const Scene& scene, const OrbitCamera& camera, const ViewOptions& options) {
         OffscreenFramebuffer fb(kSize, kSize, 1);
@@ -103,11 +96,7 @@ protected:
         return o;
     }
 
-    static OffscreenContext* context_;
-    static Renderer* renderer_;
 };
-OffscreenContext* SceneRender::context_ = nullptr;
-Renderer* SceneRender::renderer_ = nullptr;
 
 // Between the grid's lines (0.2 apart here), in the shadow of the column's middle.
 const Vec3 kInShadow(0.7f, 0, 0.1f);
