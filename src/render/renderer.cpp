@@ -151,7 +151,8 @@ struct Renderer::Impl {
         program.set("uLightDirection", lightInView(view, options));
         buffers.bindTextures();
         // Part by part: with textures shown and plain colors, each part in its material.
-        const bool materials = options.showTextures && options.colorMode == ColorMode::Plain;
+        // An instance given a color of its own (the Scene tool) wears it over its materials.
+        const bool materials = options.showTextures && options.colorMode == ColorMode::Plain && !instance.color;
         for (const DrawRange& range : buffers.ranges()) {
             const bool own = materials && range.material >= 0 && range.material < int(c.materials.size());
             program.set("uMaterial", own ? 1 : 0);
