@@ -59,6 +59,7 @@ settle
 shot plain_a
 click joint:l_elbow
 wait_for '^item slider:l_elbow:Z ' || true
+settle  # the list makes room for the sliders over a frame or two: drag where they end up
 drag 1 "$(center X slider:l_elbow:Z)" "$(center Y slider:l_elbow:Z)" 40 0
 wait_for '^state modified yes' || true
 xdotool mousemove 700 400
@@ -144,6 +145,7 @@ quit_viewer  # the pose is the saved one: no question
 start_viewer humanoid --pose "$tmp/keep.pose" || exit 1
 click joint:l_elbow
 wait_for '^item slider:l_elbow:Z ' || true
+settle  # the list makes room for the sliders over a frame or two: drag where they end up
 drag 1 "$(center X slider:l_elbow:Z)" "$(center Y slider:l_elbow:Z)" 40 0
 wait_for '^state modified yes' || true
 # A key that comes in the same frame as the slider's release is still the slider's (ImGui

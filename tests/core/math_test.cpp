@@ -47,7 +47,9 @@ TEST(Math, EulerNearGivesBackTheTripleThatWasSet) {
         EXPECT_TRUE(quatFromEulerXYZ(back).toRotationMatrix().isApprox(want, 1e-4f)) << e.transpose();
         EXPECT_NEAR(back.y(), e.y(), 1e-3f) << e.transpose() << " -> " << back.transpose();
         // Near the gimbal floats fix only x - z (or x + z); away from it, each angle.
-        if (std::abs(std::cos(e.y())) > 1e-2f) EXPECT_TRUE(back.isApprox(e, 1e-3f)) << e.transpose() << " -> " << back.transpose();
+        if (std::abs(std::cos(e.y())) > 1e-2f) {
+            EXPECT_TRUE(back.isApprox(e, 1e-3f)) << e.transpose() << " -> " << back.transpose();
+        }
     }
 }
 

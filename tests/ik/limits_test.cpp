@@ -38,7 +38,9 @@ TEST(JointLimits, EulerRangesClampEachAngleAndLeaveRotationsInsideAlone) {
         EXPECT_LT(limits.excessDegrees(1, c), 1e-3) << k;
         const Vec3 e = jointEuler(s, [&] { Pose p = Pose::rest(s); p[1].rotation = c; return p; }(), 1) * (180 / 3.14159265f);
         EXPECT_LT(std::abs(e.z()), 1e-2f) << "z is locked";
-        if (limits.excessDegrees(1, q) == 0) EXPECT_LT(c.angularDistance(q), 1e-6f) << "inside: unchanged";
+        if (limits.excessDegrees(1, q) == 0) {
+            EXPECT_LT(c.angularDistance(q), 1e-6f) << "inside: unchanged";
+        }
     }
     // On top of the rest rotation: the rest itself is inside, and 50 degrees about x is not.
     EXPECT_EQ(limits.excessDegrees(1, s.joint(1).rest.rotation), 0.0);
@@ -141,7 +143,9 @@ TEST(BuiltinLimits, EveryBuiltInHasLimitsThatHoldItsRestPose) {
             EXPECT_EQ(l->excessDegrees(j, c->skeleton.joint(j).rest.rotation), 0.0) << name << " " << j;
     }
     // A course model is not a built-in, whatever its name.
-    if (haveCourseData()) EXPECT_FALSE(builtinLimits(*loadCourseModel(1)).has_value());
+    if (haveCourseData()) {
+        EXPECT_FALSE(builtinLimits(*loadCourseModel(1)).has_value());
+    }
     EXPECT_TRUE(builtinLimitsText("Model1").empty());
 }
 

@@ -72,10 +72,11 @@ TEST(IkSolvers, EverySolverReachesRandomReachableTargets) {
                 // Nothing outside the chain moved.
                 const std::vector<int> chain = ancestors(s, effector, length);
                 for (int j = 0; j < s.size(); ++j)
-                    if (std::find(chain.begin(), chain.end(), j) == chain.end())
+                    if (std::find(chain.begin(), chain.end(), j) == chain.end()) {
                         EXPECT_TRUE(pose[j].rotation.coeffs() == start[j].rotation.coeffs() &&
                                     pose[j].translation == start[j].translation)
                             << info.id << " moved joint " << j;
+                    }
             }
         }
     }

@@ -131,8 +131,9 @@ TEST(GltfRoundTrip, GltfToGltfKeepsSkinningClipsAndMaterials) {
             EXPECT_EQ(tb->rotation.interpolation, ta.rotation.interpolation);
             for (int k = 0; k < ta.rotation.size(); ++k) {
                 EXPECT_TRUE(tb->rotation.values[std::size_t(k)].coeffs().isApprox(ta.rotation.values[std::size_t(k)].coeffs(), 1e-6f));
-                if (!ta.rotation.inTangents.empty())
+                if (!ta.rotation.inTangents.empty()) {
                     EXPECT_TRUE(tb->rotation.inTangents[std::size_t(k)].coeffs().isApprox(ta.rotation.inTangents[std::size_t(k)].coeffs()));
+                }
             }
             EXPECT_EQ(tb->scale.values.size(), ta.scale.values.size());
         }

@@ -64,12 +64,15 @@ TEST_F(OffscreenRender, TheContextIsCoreProfileOnTheDeviceOrSurfacelessPlatform)
     for (const auto& a : attempts) tried += "\n  " + a;
     ASSERT_FALSE(attempts.empty());
     EXPECT_TRUE(platform == "device" || platform == "surfaceless") << platform;
-    if (!std::getenv("MARIONETTE_EGL_PLATFORM")) EXPECT_EQ(attempts.front().rfind("device: ", 0), 0u) << tried;
+    if (!std::getenv("MARIONETTE_EGL_PLATFORM")) {
+        EXPECT_EQ(attempts.front().rfind("device: ", 0), 0u) << tried;
+    }
     EXPECT_EQ(attempts.back().rfind(platform + ": ", 0), 0u) << tried;  // the last one tried is the one used
     EXPECT_NE(attempts.back().find(": OpenGL "), std::string::npos) << tried;
     // Mesa's software device is passed over for the surfaceless platform, which is the same.
-    if (platform == "surfaceless" && attempts.front().find("(software)") != std::string::npos)
+    if (platform == "surfaceless" && attempts.front().find("(software)") != std::string::npos) {
         EXPECT_NE(attempts.front().find("passed over"), std::string::npos) << tried;
+    }
 }
 
 // Each platform alone, as MARIONETTE_EGL_PLATFORM picks it, draws the same picture. On a
@@ -439,7 +442,9 @@ TEST_F(OffscreenRender, TwoInstancesAppearWhereTheirPlacementPutsThem) {
 
 TEST(GpuSkinningVariants, EveryMethodsGpuVariantIsInTheRenderersTable) {
     for (const SkinningMethod* m : skinningMethods())
-        if (m->gpuVariant) EXPECT_NE(findGpuSkinningVariant(m->gpuVariant), nullptr) << m->id;
+        if (m->gpuVariant) {
+            EXPECT_NE(findGpuSkinningVariant(m->gpuVariant), nullptr) << m->id;
+        }
     for (const GpuSkinningVariant& v : gpuSkinningVariants()) {
         EXPECT_GT(v.shaderMode, 0) << v.id;  // 0 means "already skinned"
         EXPECT_LE(v.texelsPerJoint, maxTexelsPerJoint()) << v.id;

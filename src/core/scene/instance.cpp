@@ -49,7 +49,7 @@ Instance::Skinned& Instance::skinned(const SkinningMethod& m, bool withNormals) 
     Skinned* entry = nullptr;
     for (Skinned& s : skinned_)
         if (s.method == &m) entry = &s;
-    if (!entry) entry = &skinned_.emplace_back(Skinned{&m});
+    if (!entry) entry = &skinned_.emplace_back(Skinned{&m, 0, false, {}, {}});
     if (entry->revision != revision_ || (withNormals && !entry->withNormals)) {
         // Once normals are asked for, every later update skins them too.
         entry->withNormals = entry->withNormals || withNormals;
