@@ -163,6 +163,7 @@ settle
 click button:keep
 wait_for '^state dialog file' && ok || bad "Keep it did not go back to the dialog"
 grep -q '# keep me' "$tmp/keep.pose" && ok || bad "Keep it replaced the file"
+settle  # the dialog is back: its OK button takes clicks from its next frames on
 click button:ok
 wait_for '^state dialog replace' || true
 settle
