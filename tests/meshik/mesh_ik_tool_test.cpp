@@ -66,7 +66,7 @@ protected:
 TEST_F(MeshIkToolTest, IsInTheToolListWithItsKey) {
     ASSERT_NE(tool_, nullptr);
     ASSERT_EQ(tool_->keys().size(), 1u);
-    EXPECT_STREQ(tool_->keys()[0].keyName, "m");
+    EXPECT_STREQ(tool_->keys()[0].keyName, "e");
 }
 
 TEST_F(MeshIkToolTest, OffItLeavesTheMouseToTheCamera) {
