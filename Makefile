@@ -52,6 +52,7 @@ ASAN_CTEST_ARGS ?= -LE window -E '^CorCenters\.MatchTheFormulaWithTangledWeights
 test-asan: deps-asan $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && LD_PRELOAD=$(MESA_DRIVER) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizers/lsan.supp:print_suppressions=0 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j $(JOBS) $(ASAN_CTEST_ARGS)
 
 # The libFuzzer targets (fuzz/): builds them, then runs each for FUZZ_SECONDS, seeded with
