@@ -11,24 +11,16 @@
 #include "core/anim/sampling_job.hpp"
 #include "core/io/keys/keys_file.hpp"
 #include "fuzz_counts.hpp"
+#include "fuzz_chain.hpp"
 #include "fuzz_support.hpp"
 
 using namespace marionette;
 using marionette::fuzz::require;
 
 namespace {
+// The chain's root is scaled too: key lines apply on top of a rest scale.
+const Vec3 kRootScale(1, 2, 1);
 
-// A chain of `n` joints, the first with a rest rotation and scale (lines apply on top of them).
-Skeleton chain(int n) {
-    std::vector<Joint> joints(static_cast<std::size_t>(n));
-    for (int j = 1; j < n; ++j) {
-        joints[j].parent = j - 1;
-        joints[j].rest.translation = Vec3(0, 1, 0);
-    }
-    joints[0].rest.rotation = Quat(Eigen::AngleAxisf(0.3f, Vec3::UnitY()));
-    joints[0].rest.scale = Vec3(1, 2, 1);
-    return Skeleton::fromJoints(std::move(joints));
-}
 
 // The most joint lines any key has: the joint count that fits.
 int linesPerKey(std::string_view text) {
@@ -63,9 +55,9 @@ void checkClip(const Clip& clip, const Skeleton& skeleton) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text = fuzz::asText(data, size);
-    fuzz::acceptOrReject(text, "fuzz.keys", [&] { checkClip(parseKeys(text, "fuzz.keys", nullptr), chain(std::max(1, linesPerKey(text)))); });
+    fuzz::acceptOrReject(text, "fuzz.keys", [&] { checkClip(parseKeys(text, "fuzz.keys", nullptr), fuzz::restChain(std::max(1, linesPerKey(text)), kRootScale)); });
     const int jointCount = fuzz::nudged(std::max(1, linesPerKey(text)), fuzz::nudgeOf(size), 1);
-    const Skeleton skeleton = chain(jointCount);
+    const Skeleton skeleton = fuzz::restChain(jointCount, kRootScale);
     fuzz::acceptOrReject(text, "fuzz.keys", [&] {
         const Clip clip = parseKeys(text, "fuzz.keys", &skeleton);
         checkClip(clip, skeleton);

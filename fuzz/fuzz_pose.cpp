@@ -6,29 +6,16 @@
 
 #include "core/io/pose_file.hpp"
 #include "fuzz_counts.hpp"
+#include "fuzz_chain.hpp"
 #include "fuzz_support.hpp"
 
 using namespace marionette;
 using marionette::fuzz::require;
 
-namespace {
-// A chain of `n` joints, one unit apart, the first one with a rest rotation (pose angles
-// apply on top of it).
-Skeleton chain(int n) {
-    std::vector<Joint> joints(static_cast<std::size_t>(n));
-    for (int j = 1; j < n; ++j) {
-        joints[j].parent = j - 1;
-        joints[j].rest.translation = Vec3(0, 1, 0);
-    }
-    joints[0].rest.rotation = Quat(Eigen::AngleAxisf(0.3f, Vec3::UnitY()));
-    return Skeleton::fromJoints(std::move(joints));
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text = fuzz::asText(data, size);
     const int jointCount = fuzz::nudged(fuzz::shapeOf(text).rows, fuzz::nudgeOf(size), 1);
-    const Skeleton skeleton = chain(jointCount);
+    const Skeleton skeleton = fuzz::restChain(jointCount);
     fuzz::acceptOrReject(text, "fuzz.pose", [&] {
         const Pose pose = parsePose(text, "fuzz.pose", skeleton);
         require(pose.size() == jointCount, "one transform per joint");
