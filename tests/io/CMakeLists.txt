@@ -15,6 +15,7 @@ marionette_add_gtest(io_tests
     test_gltf.cpp
     gltf_reader_test.cpp
     gltf_round_trip_test.cpp
+    gltf_animation_export_test.cpp
     assimp_test.cpp
     obj_materials_test.cpp
   LIBS marionette_core nlohmann_json::nlohmann_json assimp::assimp

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/anim/rotation_chart.hpp"
+#include "core/anim/spline_tangent.hpp"
 
 namespace marionette {
 
@@ -44,6 +45,8 @@ Vec3d angularVelocity(const Keyframes<Quat>& keys, int k) {
 Vec4d coefficients(const Quat& q) { return q.cast<double>().coeffs(); }
 
 }  // namespace
+
+Vec3 splineTangent(const Keyframes<Vec3>& keys, int k) { return vec3Tangent(keys, k).cast<float>(); }
 
 Vec3Segment makeSegment(const Keyframes<Vec3>& keys, int i) {
     Vec3Segment s;

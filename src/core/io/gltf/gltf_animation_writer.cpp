@@ -3,62 +3,32 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/anim/clip_check.hpp"
+#include "core/io/gltf/gltf_sampler_keys.hpp"
+
 namespace marionette::gltf {
 
 namespace {
 
-const char* gltfInterpolation(Interpolation i) {
-    switch (i) {
-        case Interpolation::Step: return "STEP";
-        case Interpolation::Linear: return "LINEAR";
-        case Interpolation::Cubic: return "CUBICSPLINE";
-        case Interpolation::Spline: break;
-    }
-    return nullptr;
-}
-
-// The one glTF interpolation of all the channel's keys, or nullptr when they have none.
-template <class T>
-const char* channelInterpolation(const Keyframes<T>& keys) {
-    const Interpolation first = keys.interpolation.empty() ? Interpolation::Spline : keys.interpolation.front();
-    for (Interpolation i : keys.interpolation)
-        if (i != first) return nullptr;
-    if (keys.interpolation.size() != keys.times.size()) return nullptr;
-    if (first == Interpolation::Cubic && (keys.inTangents.size() != keys.times.size() || keys.outTangents.size() != keys.times.size()))
-        return nullptr;
-    return gltfInterpolation(first);
-}
-
-void push(std::vector<float>& out, const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
-void push(std::vector<float>& out, const Quat& q) { out.insert(out.end(), {q.x(), q.y(), q.z(), q.w()}); }
-
 class AnimationWriter {
 public:
-    AnimationWriter(GltfBuilder& b, const std::string& clip) : b_(b), clip_(clip) {}
+    AnimationWriter(GltfBuilder& b, AnimationReport& report) : b_(b), report_(report) {}
 
     template <class T>
     void channel(const Keyframes<T>& keys, int node, const char* path, Json& samplers, Json& channels) {
         if (keys.empty()) return;
-        const char* interpolation = channelInterpolation(keys);
-        if (!interpolation)
-            throw std::runtime_error("clip '" + clip_ + "': the " + path + " keys of node " + std::to_string(node) +
-                                     " use spline interpolation (or mix kinds), which glTF has no name for");
-        for (float t : keys.times)
-            if (t < 0.0f) throw std::runtime_error("clip '" + clip_ + "' has a key before time 0, which glTF does not allow");
-        std::vector<float> values;
-        const bool cubic = std::string(interpolation) == "CUBICSPLINE";
-        for (int k = 0; k < keys.size(); ++k) {
-            if (cubic) push(values, keys.inTangents[std::size_t(k)]);
-            T value = keys.values[std::size_t(k)];
-            if constexpr (std::is_same_v<T, Quat>) value.normalize();
-            push(values, value);
-            if (cubic) push(values, keys.outTangents[std::size_t(k)]);
+        const SamplerKeys s = samplerKeys(keys);
+        if (s.resampled) {
+            ++report_.resampledChannels;
+            report_.keysIn += keys.size();
+            report_.keysOut += static_cast<int>(s.times.size());
+            report_.maxRotationError = std::max(report_.maxRotationError, s.maxMeasuredError);
         }
         constexpr int components = std::is_same_v<T, Quat> ? 4 : 3;
         const int sampler = static_cast<int>(samplers.size());
-        samplers.push_back({{"input", times(keys.times)},
-                            {"interpolation", interpolation},
-                            {"output", b_.addFloats(values, components, components == 4 ? "VEC4" : "VEC3", 0, false)}});
+        samplers.push_back({{"input", times(s.times)},
+                            {"interpolation", s.interpolation},
+                            {"output", b_.addFloats(s.values, components, components == 4 ? "VEC4" : "VEC3", 0, false)}});
         channels.push_back({{"sampler", sampler}, {"target", {{"node", node}, {"path", path}}}});
     }
 
@@ -73,20 +43,44 @@ private:
     }
 
     GltfBuilder& b_;
-    std::string clip_;
+    AnimationReport& report_;
     std::map<std::vector<float>, int> inputs_;
 };
 
+// One track per joint, in order of first appearance: a later track's channels replace an earlier one's.
+std::vector<JointTrack> mergedTracks(const Clip& clip) {
+    std::vector<JointTrack> tracks;
+    std::map<int, std::size_t> trackOfJoint;
+    for (const JointTrack& t : clip.tracks) {
+        auto [it, added] = trackOfJoint.emplace(t.joint, tracks.size());
+        if (added) {
+            tracks.push_back(t);
+            continue;
+        }
+        JointTrack& merged = tracks[it->second];
+        if (!t.translation.empty()) merged.translation = t.translation;
+        if (!t.rotation.empty()) merged.rotation = t.rotation;
+        if (!t.scale.empty()) merged.scale = t.scale;
+    }
+    return tracks;
+}
+
 }  // namespace
 
-void writeAnimations(GltfBuilder& b, const std::vector<ClipPtr>& clips, const std::vector<int>& nodeOfJoint, const Skeleton*) {
+void writeAnimations(GltfBuilder& b, const std::vector<ClipPtr>& clips, const std::vector<int>& nodeOfJoint,
+                     AnimationReport* report) {
+    AnimationReport local;
+    AnimationReport& r = report ? *report : local;
     for (const ClipPtr& clip : clips) {
-        AnimationWriter writer(b, clip->name);
+        const std::string problem = clipProblem(*clip, static_cast<int>(nodeOfJoint.size()));
+        if (!problem.empty()) throw std::runtime_error("clip '" + clip->name + "': " + problem);
+        for (const JointTrack& t : clip->tracks)
+            for (const std::vector<float>* times : {&t.translation.times, &t.rotation.times, &t.scale.times})
+                if (!times->empty() && times->front() < 0.0f)
+                    throw std::runtime_error("clip '" + clip->name + "' has a key before time 0, which glTF does not allow");
+        AnimationWriter writer(b, r);
         Json samplers = Json::array(), channels = Json::array();
-        for (const JointTrack& track : clip->tracks) {
-            if (track.joint < 0 || track.joint >= int(nodeOfJoint.size()))
-                throw std::runtime_error("clip '" + clip->name + "' animates joint " + std::to_string(track.joint) +
-                                         ", which the character does not have");
+        for (const JointTrack& track : mergedTracks(*clip)) {
             const int node = nodeOfJoint[std::size_t(track.joint)];
             writer.channel(track.translation, node, "translation", samplers, channels);
             writer.channel(track.rotation, node, "rotation", samplers, channels);

@@ -25,6 +25,7 @@ AssetWriter gltfWriter() {
             GltfWriteOptions o;
             o.binary = lowerExtension(path) == ".glb";
             o.character = options.character;
+            o.notes = options.notes;
             writeGltf(asset, path, o);
         },
     };

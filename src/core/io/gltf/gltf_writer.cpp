@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/gltf/gltf_animation_writer.hpp"
 #include "core/io/gltf/gltf_builder.hpp"
+#include "core/io/gltf/gltf_rotation_resampling.hpp"
 #include "core/io/image_file.hpp"
 #include "core/rig/uv_seams.hpp"
 
@@ -258,7 +260,17 @@ std::vector<std::uint8_t> encodeGltf(const Asset& asset, const GltfWriteOptions&
             sceneNodes.push_back(clipNodes.back());
         }
     }
-    gltf::writeAnimations(b, asset.clips, clipNodes, skeleton);
+    gltf::AnimationReport report;
+    gltf::writeAnimations(b, asset.clips, clipNodes, &report);
+    if (report.resampledChannels > 0 && options.notes) {
+        char note[240];
+        std::snprintf(note, sizeof note,
+                      "%d rotation channel%s with spline keys written as LINEAR samples (%d keys -> %d), at most %.2g rad "
+                      "from the spline (bound %g)",
+                      report.resampledChannels, report.resampledChannels == 1 ? "" : "s", report.keysIn, report.keysOut,
+                      report.maxRotationError, gltf::kRotationResampleBound);
+        options.notes->push_back(note);
+    }
     b.json["scene"] = 0;
     b.json["scenes"] = Json::array({{{"nodes", std::move(sceneNodes)}}});
     return b.finish(options.binary);

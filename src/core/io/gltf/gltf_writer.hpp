@@ -11,7 +11,8 @@
 // Vertices keep their order, except where UV seams split them (uv_seams.hpp): the copies
 // come after the mesh's own vertices.
 //
-// Clips become animations on the joints' nodes (gltf_animation_writer.hpp).
+// Clips become animations on the joints' nodes (gltf_animation_writer.hpp): every clip,
+// exactly except rotation splines, which are resampled within 1e-4 rad.
 #pragma once
 
 #include <cstdint>
@@ -25,6 +26,7 @@ namespace marionette {
 struct GltfWriteOptions {
     bool binary = true;
     int character = -1;  // -1: every character, each with its own nodes, skin and mesh
+    std::vector<std::string>* notes = nullptr;  // where the writer says what it approximated (resampled rotations)
 };
 
 std::vector<std::uint8_t> encodeGltf(const Asset& asset, const GltfWriteOptions& options);

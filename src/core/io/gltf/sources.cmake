@@ -12,6 +12,8 @@ target_sources(marionette_core PRIVATE
   io/gltf/gltf_builder.cpp
   io/gltf/gltf_writer.cpp
   io/gltf/gltf_animation_writer.cpp
+  io/gltf/gltf_sampler_keys.cpp
+  io/gltf/gltf_rotation_resampling.cpp
   io/gltf/gltf_format.cpp
 )
 find_package(TinyGLTF REQUIRED)
