@@ -1,7 +1,7 @@
 // `marionette retarget CLIP_SOURCE MODEL [--map M] [--clip C] -o OUT.keys|OUT.glb`: a clip
 // made for one skeleton (a BVH, a glTF, any file with a skeleton and clips) carried onto
-// MODEL's (core/anim/retarget.hpp), written as keyframes for MODEL, or as a glTF animation
-// where a glTF writer is built in.
+// MODEL's (core/anim/retarget.hpp), written as keyframes for MODEL, or as MODEL's character
+// with the clip as its glTF animation (named as the source's clip).
 #include <cstdio>
 
 #include "cli/commands.hpp"
@@ -48,10 +48,14 @@ void run(const RetargetArgs& args) {
     out.format = "retargeted";
     out.characters.push_back(target);
     out.clips.push_back(clip);
-    writer->write(out, args.output, {});
+    std::vector<std::string> notes;
+    AssetWriterOptions options;
+    options.notes = &notes;
+    writer->write(out, args.output, options);
     std::printf("retargeted '%s' from %s onto %s: %d of %d joints driven, hips '%s', hip height ratio %s -> %s\n",
                 clip->name.c_str(), args.source.c_str(), target->name.c_str(), report.drivenJoints, target->skeleton.size(),
                 target->skeleton.joint(report.hips).name.c_str(), shortest(report.heightRatio).c_str(), args.output.c_str());
+    for (const std::string& n : notes) std::printf("note: %s\n", n.c_str());
 }
 
 }  // namespace

@@ -31,6 +31,11 @@ set(io_env WRITE_TEST_GLTF=$<TARGET_FILE:write_test_gltf> MARIONETTE_GLTF_EXPORT
 marionette_add_shell_test(interchange_cli ${CMAKE_CURRENT_SOURCE_DIR}/interchange_cli_test.sh ENV ${io_env})
 set_tests_properties(interchange_cli PROPERTIES ${exporter_properties})
 
+# Clips out to glTF: convert --anim, a model's own clips, retarget -o OUT.glb, played back.
+marionette_add_shell_test(gltf_animation_cli ${CMAKE_CURRENT_SOURCE_DIR}/gltf_animation_cli_test.sh
+  ENV ${io_env} ANIM_DATA=${PROJECT_SOURCE_DIR}/tests/anim/data)
+set_tests_properties(gltf_animation_cli PROPERTIES ${exporter_properties})
+
 # The Khronos glTF Validator on everything exported: 0 errors, 0 warnings. It installs the
 # validator (scripts/install-gltf-validator.sh) into the repository's .cache/npm if needed.
 marionette_add_shell_test(gltf_validator ${CMAKE_CURRENT_SOURCE_DIR}/gltf_validator_test.sh
