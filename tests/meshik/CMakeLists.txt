@@ -6,6 +6,7 @@ marionette_add_gtest(meshik_tests
     meshik_solver_test.cpp
     handles_file_test.cpp
     meshik_session_test.cpp
+    clip_examples_test.cpp
   LIBS marionette_core)
 marionette_add_shell_test(meshik_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/meshik_cli_test.sh)
 

@@ -1,8 +1,13 @@
 #include "core/meshik/example_sources.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
+#include "core/anim/clip_edit.hpp"
+#include "core/anim/clip_evaluation.hpp"
+#include "core/anim/sampling_job.hpp"
 #include "core/error.hpp"
+#include "core/io/number_format.hpp"
 #include "core/io/obj/obj_reader.hpp"
 #include "core/scene/instance.hpp"
 
@@ -60,6 +65,35 @@ std::vector<ExampleMesh> examplesFromPoses(const CharacterPtr& character, std::s
         const std::string name = i < names.size() && !names[i].empty() ? names[i] : "pose " + std::to_string(i + 1);
         out.push_back({name, instance.positions()});
     }
+    return out;
+}
+
+std::vector<ExampleMesh> examplesFromClip(const CharacterPtr& character, const ClipPtr& clip,
+                                          std::span<const float> times, bool loop, const SkinningMethod& method) {
+    if (!clip) throw std::invalid_argument("no clip to take examples from");
+    if (times.empty()) throw std::invalid_argument("clip '" + clip->name + "': no frame times to take examples at");
+    for (float t : times)
+        if (!std::isfinite(t)) throw std::invalid_argument("clip '" + clip->name + "': a frame time is not finite");
+    if (!character->hasMesh()) throw std::invalid_argument(character->name + ": no mesh to pose");
+    // The sampler checks that the clip fits the skeleton (every track's joint is one of its joints).
+    ClipSampler sampler(clip, character->skeleton);
+    std::vector<Pose> poses(times.size());
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < times.size(); ++i) {
+        sampler.sample(clipTime(times[i], clip->duration, loop), poses[i]);
+        names.push_back(clip->name + " at " + shortest(times[i]) + " s");
+    }
+    return examplesFromPoses(character, poses, names, method);
+}
+
+std::vector<float> clipKeyFrameTimes(const Clip& clip) { return keyTimes(clip); }
+
+std::vector<float> evenlySpacedFrameTimes(const Clip& clip, int count) {
+    if (count < 1) throw std::invalid_argument("the number of frames must be at least 1");
+    if (count == 1 || !(clip.duration > 0.0f)) return {0.0f};
+    std::vector<float> out(count);
+    for (int i = 0; i < count; ++i) out[i] = clip.duration * float(i) / float(count - 1);
+    out.back() = clip.duration;  // exactly the end, whatever the rounding
     return out;
 }
 
