@@ -4,10 +4,14 @@
 //   marionette meshik --rest REST.obj --examples E1.obj E2.obj ... --handles H.txt
 //                     [--freeze F.txt] [--iterations K] [--json] -o OUT.obj
 //   marionette meshik MODEL --example-poses P1.pose P2.pose ... [--method M] --handles H.txt ...
+//   marionette meshik MODEL --anim FILE [--clip C] --example-times T1 T2 ... [--loop] [--method M] ...
 //
 // The second form takes the examples from poses of a character, skinned by --method; the
-// rest is the character's rest mesh, and the skeleton is not used after that.
+// third from frames of a clip (--anim and --clip as in pose/render/joints; MODEL's own clip
+// without --anim), each frame's pose skinned the same way. The rest is the character's rest
+// mesh, and the skeleton is not used after that.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <unordered_map>
@@ -30,6 +34,10 @@ struct MeshIkArgs {
     ModelOptions model;
     std::string rest, handles, freeze, output, method;
     std::vector<std::string> examples, examplePoses;
+    // Frames of a clip: PoseOptions' --anim and --clip (chooseClip), at --example-times.
+    PoseOptions clip;
+    std::vector<float> exampleTimes;
+    bool fromClip() const { return !clip.anim.empty() || !clip.clip.empty() || !exampleTimes.empty() || clip.loop; }
     int iterations = 20;
     bool json = false;
 };
@@ -52,13 +60,24 @@ Examples loadExamples(const MeshIkArgs& a) {
         out.examples = meshik::examplesFromObjFiles(out.rest, a.rest, a.examples);
         return out;
     }
-    const CharacterPtr c = a.model.load();
+    const Asset asset = a.model.loadAsset();
+    const CharacterPtr c = pickCharacter(asset, a.model.spec());
     printWarnings(*c);
     if (!c->hasMesh()) throw std::invalid_argument(a.model.spec().describe() + ": no mesh to pose");
-    std::vector<Pose> poses;
-    for (const std::string& path : a.examplePoses) poses.push_back(readPose(path, c->skeleton));
     out.rest = c->mesh;
     out.restName = a.model.spec().describe();
+    if (a.fromClip()) {
+        const ClipChoice choice = a.clip.chooseClip(asset, c);
+        try {
+            out.examples = meshik::examplesFromClip(c, choice.clip, a.exampleTimes, a.clip.loop, methodFromId(a.method));
+        } catch (const std::invalid_argument& e) {
+            // The clip does not fit MODEL's skeleton: say which file it came from.
+            throw std::invalid_argument(choice.from + ": " + e.what());
+        }
+        return out;
+    }
+    std::vector<Pose> poses;
+    for (const std::string& path : a.examplePoses) poses.push_back(readPose(path, c->skeleton));
     out.examples = meshik::examplesFromPoses(c, poses, a.examplePoses, methodFromId(a.method));
     return out;
 }
@@ -75,9 +94,16 @@ void run(const MeshIkArgs& a) {
     if (!fromFiles && !a.examples.empty())
         throw CLI::ValidationError("--examples",
                                    "--examples are OBJ files with the connectivity of a --rest mesh: give --rest");
-    if (!fromFiles && a.examplePoses.empty())
+    if (a.fromClip() && (fromFiles || !a.examplePoses.empty()))
+        throw CLI::ValidationError("--example-times", "frames of a clip replace --rest/--examples and --example-poses: "
+                                                      "give one source of examples");
+    if (a.fromClip() && a.exampleTimes.empty())
+        throw CLI::ValidationError("--example-times",
+                                   "--anim and --clip need --example-times T1 T2 ...: the clip times (seconds) of the examples");
+    if (!fromFiles && a.examplePoses.empty() && !a.fromClip())
         throw CLI::ValidationError("meshik",
-                                   "give --rest REST.obj --examples E1.obj ..., or MODEL --example-poses P1.pose ...");
+                                   "give --rest REST.obj --examples E1.obj ..., or MODEL --example-poses P1.pose ..., or "
+                                   "MODEL --anim FILE --example-times T1 T2 ...");
 
     const auto start = Clock::now();
     const Examples in = loadExamples(a);
@@ -166,7 +192,27 @@ void addMeshIkCommand(CLI::App& app) {
     cmd->add_option("--example-poses", a->examplePoses,
                     "Poses of MODEL (.pose) whose skinned meshes are the examples (instead of --rest/--examples)")
         ->expected(1, -1);
-    addMethodOption(*cmd, a->method, "Skinning method for --example-poses");
+    cmd->add_option("--anim", a->clip.anim,
+                    "Examples from frames of a clip: a .keys, BVH, glTF or other file with clips (a clip made for "
+                    "another skeleton is retargeted onto MODEL by joint names), sampled at --example-times");
+    cmd->add_option("--clip", a->clip.clip,
+                    "Which clip of --anim's file (or of MODEL's own), by name or index (default: the first)");
+    cmd->add_option("--example-times", a->exampleTimes,
+                    "Clip times in seconds whose frames are the examples (instead of --rest/--examples or --example-poses)")
+        ->expected(1, -1)
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                try {
+                    return std::isfinite(std::stod(v)) ? std::string()
+                                                       : "--example-times must be finite numbers of seconds";
+                } catch (const std::exception&) {
+                    return std::string("--example-times must be numbers of seconds");
+                }
+            },
+            "SECONDS"));
+    cmd->add_flag("--loop", a->clip.loop,
+                  "Past the clip's end, start over (default: hold the last key, and the first before 0)");
+    addMethodOption(*cmd, a->method, "Skinning method for --example-poses and --example-times");
     cmd->add_option("--handles", a->handles,
                     "Handles: one 'VERTEX X Y Z' line each (0-based vertex, target; # comments)")
         ->required();

@@ -9,6 +9,7 @@ marionette_add_gtest(meshik_tests
     clip_examples_test.cpp
   LIBS marionette_core)
 marionette_add_shell_test(meshik_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/meshik_cli_test.sh)
+marionette_add_shell_test(meshik_clip_cli_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/meshik_clip_cli_test.sh)
 
 # The viewer's mesh IK tool, headless through the Tool interface (tests/app/meshik_window_test.sh
 # drives it in the real window under Xvfb).
