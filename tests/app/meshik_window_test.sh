@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The mesh IK tool in the real window under Xvfb, driven by real input (window_lib.sh): m
+# The mesh IK tool in the real window under Xvfb, driven by real input (window_lib.sh): e
 # turns it on, ctrl+drag boxes make handles (shift adds one), a drag of a handle moves the
 # mesh and is one edit that ctrl+z undoes (the pixels come back), a box in freeze mode
 # freezes a region that the next drag leaves where it is, and an example added from a pose
-# file gets a weight in the panel.
+# file gets a weight in the panel; frames of a loaded clip (at its keys, evenly spaced) become
+# examples that the next drag blends.
 source "${TEST_LIB:-$(dirname "$0")/../lib.sh}"
 source "$(dirname "$0")/window_lib.sh"
 needs_course_data
@@ -13,7 +14,7 @@ under_xvfb "$@"
 # moves piece by piece).
 start_viewer "$C/Model1" || exit 1
 press e
-wait_for '^state meshik on' && ok || bad "m did not turn mesh IK on"
+wait_for '^state meshik on' && ok || bad "e did not turn mesh IK on"
 wait_for '^state meshik:bounds ' || bad "no mesh bounds"
 read -r x0 y0 x1 y1 <<<"$(state meshik:bounds)"
 w=$((x1 - x0)) h=$((y1 - y0))
@@ -71,5 +72,27 @@ wait_for '^state meshik:frozen 0$' && ok || bad "unfreeze all"
 shot after
 expect_changed "the second drag moves the mesh" before after "$VIEW" 1000
 
+quit_viewer
+
+# Frames of the loaded clip as examples: its 3 keys, then 5 evenly spaced frames; the next
+# drag blends all 8.
+printf '# wave\nkey 0\n0 0 0\n0 0 0.2\nkey 0.5 linear\n0 0 0\n0 0 0\n0 0 0.6\nkey 1.25\n0 0 0\n0 0 0\n0 0 -0.4\n' >"$tmp/wave.keys"
+start_viewer "$C/Model1" --anim "$tmp/wave.keys" --time 0 || exit 1
+press e
+wait_for '^state meshik on' && ok || bad "e did not turn mesh IK on (with a clip)"
+wait_for '^state meshik:bounds ' || bad "no mesh bounds (with a clip)"
+read -r x0 y0 x1 y1 <<<"$(state meshik:bounds)"
+w=$((x1 - x0)) h=$((y1 - y0))
+click meshik:clip-keys
+wait_for '^state meshik:examples 3$' && ok || bad "the clip's 3 keys were not added as examples: $(state meshik:examples)"
+click meshik:clip-frames
+wait_for '^state meshik:examples 8$' && ok || bad "5 evenly spaced frames were not added: $(state meshik:examples)"
+box ctrl $((x0 - 10)) $((y1 - h / 12)) $((x1 + 10)) $((y1 + 10))
+box "shift ctrl" $((x0 + w / 3)) $((y0 - 10)) $((x1 - w / 3)) $((y0 + h / 10))
+wait_for '^state meshik:handles 2$' && ok || bad "handles (with a clip)"
+read -r hx hy <<<"$(state meshik:handle)"
+drag 1 "$hx" "$hy" 60 20
+wait_for '^state meshik:drags 1$' && ok || { bad "the drag with clip frames did not run"; cat "$tmp/viewer.err"; }
+[ "$(state meshik:weights | tr ',' '\n' | wc -l)" = 8 ] && ok || bad "weights for 8 examples: $(state meshik:weights)"
 quit_viewer
 finish meshik_window

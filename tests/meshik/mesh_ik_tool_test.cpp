@@ -77,7 +77,7 @@ TEST_F(MeshIkToolTest, OffItLeavesTheMouseToTheCamera) {
 
 TEST_F(MeshIkToolTest, ADragIsOneUndoableEdit) {
     ToolContext ctx = context();
-    tool_->onKey(ctx, tool_->keys()[0].action);  // m: on
+    tool_->onKey(ctx, tool_->keys()[0].action);  // e: on
     frame();
     const int base = 0, tip = bar_->mesh.vertexCount() - 1;
     // A click far from the mesh is the camera's.

@@ -1,8 +1,8 @@
 // Mesh IK (docs/mesh-ik.md): pose the active instance's mesh by dragging its vertices, with
-// the shapes it may take learned from examples (poses of the character, OBJ files), and no
-// skeleton in the solve.
+// the shapes it may take learned from examples (poses of the character, frames of its clip,
+// OBJ files), and no skeleton in the solve.
 //
-// With the tool on (m, or the panel's checkbox), a click on the mesh makes the vertex under
+// With the tool on (e, or the panel's checkbox), a click on the mesh makes the vertex under
 // the cursor a handle (shift-click adds another), and a ctrl-drag of a box makes every seen
 // vertex inside one handle (or freezes them, or unfreezes them: the panel's region mode).
 // Dragging a handle moves it in the view plane and the mesh follows: one Gauss-Newton step a
@@ -402,6 +402,7 @@ private:
         ImGui::EndDisabled();
         if (!posable && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
             ImGui::SetTooltip("the mesh shows a mesh IK result: go back to the skinned mesh to pose the skeleton");
+        drawClipFrames(ctx);
         ImGui::SetNextItemWidth(-70);
         ImGui::InputTextWithHint("##example", "example .obj or .pose file", &examplePath_);
         ctx.probe.item("meshik:example-path");
@@ -455,6 +456,43 @@ private:
         ImGui::SameLine();
         if (ImGui::Button("Save mesh (OBJ)")) saveMesh(ctx);
         ctx.probe.item("meshik:save");
+    }
+
+    // Frames of the instance's clip (the timeline's) as examples: at its keys, or N evenly
+    // spaced from its start to its end, each frame's pose skinned by the instance's method.
+    void drawClipFrames(ToolContext& ctx) {
+        const ClipPtr& clip = ctx.document.instance(instance_).animation.clip;
+        if (!clip) {
+            ImGui::TextDisabled("no clip loaded: its frames could be examples");
+            return;
+        }
+        const std::vector<float> keys = meshik::clipKeyFrameTimes(*clip);
+        ImGui::Text("Frames of '%s':", clip->name.c_str());
+        ImGui::SameLine();
+        ImGui::BeginDisabled(keys.empty());
+        if (ImGui::Button(("at its " + std::to_string(keys.size()) + " keys").c_str())) addClipFrames(ctx, clip, keys);
+        ctx.probe.item("meshik:clip-keys");
+        ImGui::EndDisabled();
+        // On a line of its own: the count's - and + buttons need the panel's width.
+        ImGui::SetNextItemWidth(100);
+        if (ImGui::InputInt("##frames", &clipFrames_)) clipFrames_ = std::clamp(clipFrames_, 1, 64);
+        ctx.probe.item("meshik:clip-count");
+        ImGui::SameLine();
+        if (ImGui::Button("frames, evenly spaced"))
+            addClipFrames(ctx, clip, meshik::evenlySpacedFrameTimes(*clip, clipFrames_));
+        ctx.probe.item("meshik:clip-frames");
+    }
+
+    void addClipFrames(ToolContext& ctx, const ClipPtr& clip, const std::vector<float>& times) {
+        try {
+            const Instance& inst = ctx.document.instance(instance_);
+            for (auto& e : meshik::examplesFromClip(base_, clip, times, false, *inst.method))
+                session_->addExample(std::move(e));
+            ctx.status.info("mesh IK: added " + std::to_string(times.size()) + " frames of '" + clip->name +
+                            "' as examples");
+        } catch (const std::exception& ex) {
+            ctx.status.error(std::string("mesh IK: ") + ex.what());
+        }
     }
 
     int handleVertices() const {
@@ -572,6 +610,7 @@ private:
     double updateMs_ = 0.0, prepareMs_ = 0.0;
 
     std::string examplePath_, savePath_ = "mesh-ik.obj";
+    int clipFrames_ = 5;  // how many evenly spaced frames of the clip "evenly spaced" adds
 };
 
 }  // namespace
