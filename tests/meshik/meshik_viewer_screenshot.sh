@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Makes docs/images/meshik-viewer.png: the viewer's mesh IK tool on Model1 after a drag, with
-# four examples from pose files and their weights in the panel. Driven like the window test
+# four examples from pose files and their weights in the panel (and meshik-viewer-clip.png,
+# below, with examples from frames of a clip). Driven like the window test
 # (tests/app/window_lib.sh). Not a test: run it by hand after the tool changes, and look at
 # the picture before committing it.
 #   tests/meshik/meshik_viewer_screenshot.sh build/bin/marionette docs/images [COURSE_DIR]
@@ -59,4 +60,33 @@ shot meshik-viewer
 cp "$tmp/meshik-viewer.png" "$OUT/meshik-viewer.png"
 convert "$OUT/meshik-viewer.png" -crop 1100x700+0+0 +repage "$OUT/meshik-viewer.png"
 echo "wrote $OUT/meshik-viewer.png (weights $(state meshik:weights))"
+quit_viewer
+
+# Makes docs/images/meshik-viewer-clip.png too: the examples from frames of a loaded clip (its
+# 3 keys and 5 evenly spaced frames), then the same drag.
+printf '# reach\nkey 0\n' >"$tmp/reach.keys"; cat "$tmp/rest.pose" >>"$tmp/reach.keys"
+printf 'key 1 linear\n' >>"$tmp/reach.keys"; cat "$tmp/arms-up.pose" >>"$tmp/reach.keys"
+printf 'key 2\n' >>"$tmp/reach.keys"; cat "$tmp/elbows.pose" >>"$tmp/reach.keys"
+start_viewer "$C/Model1" --anim "$tmp/reach.keys" --time 0 || exit 1
+press e
+wait_for '^state meshik on' || exit 1
+settle
+click meshik:clip-keys
+wait_for '^state meshik:examples 3$' || exit 1
+click meshik:clip-frames  # 5, the default count
+wait_for '^state meshik:examples 8$' || exit 1
+read -r x0 y0 x1 y1 <<<"$(state meshik:bounds)"
+w=$((x1 - x0)) h=$((y1 - y0))
+box ctrl $((x0 - 10)) $((y1 - h / 12)) $((x1 + 10)) $((y1 + 10))
+box "shift ctrl" $((x0 + w / 3)) $((y0 - 10)) $((x1 - w / 3)) $((y0 + h / 12))
+box "shift ctrl" $((x1 - w / 14)) $((y0 + h * 4 / 10)) $((x1 + 10)) $((y0 + h * 6 / 10))
+wait_for '^state meshik:handles 3$' || exit 1
+read -r hx hy <<<"$(state meshik:handle)"
+drag 1 "$hx" "$hy" -50 -150
+wait_for '^state meshik:drags 1$' || exit 1
+sleep 1
+shot meshik-viewer-clip
+cp "$tmp/meshik-viewer-clip.png" "$OUT/meshik-viewer-clip.png"
+convert "$OUT/meshik-viewer-clip.png" -crop 1100x700+0+0 +repage "$OUT/meshik-viewer-clip.png"
+echo "wrote $OUT/meshik-viewer-clip.png (weights $(state meshik:weights))"
 quit_viewer
