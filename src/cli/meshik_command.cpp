@@ -67,7 +67,15 @@ Examples loadExamples(const MeshIkArgs& a) {
     out.rest = c->mesh;
     out.restName = a.model.spec().describe();
     if (a.fromClip()) {
-        const ClipChoice choice = a.clip.chooseClip(asset, c);
+        ClipChoice choice;
+        try {
+            choice = a.clip.chooseClip(asset, c);
+        } catch (const std::invalid_argument& e) {
+            // Retargeting's words do not say which file could not be put on MODEL.
+            const std::string what = e.what();
+            if (a.clip.anim.empty() || what.find(a.clip.anim) != std::string::npos) throw;
+            throw std::invalid_argument(a.clip.anim + ": " + what);
+        }
         try {
             out.examples = meshik::examplesFromClip(c, choice.clip, a.exampleTimes, a.clip.loop, methodFromId(a.method));
         } catch (const std::invalid_argument& e) {

@@ -67,7 +67,7 @@ expect_status "no such file" 1 "nothing.keys" "$M" meshik "${mesh[@]}" --anim "$
 # whose joint names Model1 has
 { echo "key 0"; cat "$tmp/stride.pose"; echo "0 0 0"; } >"$tmp/big.keys"
 expect_status "keys of a larger skeleton" 1 "big.keys:20: " "$M" meshik "${mesh[@]}" --anim "$tmp/big.keys" --example-times 0 -o "$tmp/never.obj"
-expect_status "BVH of another skeleton" 1 "no target joint is driven" \
+expect_status "BVH of another skeleton" 1 "walk.bvh: no target joint is driven" \
   "$M" meshik "${mesh[@]}" --anim "$BVH" --example-times 0 -o "$tmp/never.obj"
 [ -e "$tmp/never.obj" ] && bad "an output was written despite an error" || ok
 no_leftovers "meshik clip" "$tmp"
