@@ -4,6 +4,7 @@ marionette_add_gtest(deformers_tests
   SOURCES
     cor_test.cpp
     delta_mush_test.cpp
+    folded_delta_mush_test.cpp
     psd_test.cpp
     metrics_test.cpp
     artifacts_test.cpp

@@ -47,6 +47,7 @@ public:
                std::span<const Vec3> restOffsets, const SkinOptions& options) const;
 
 private:
+    friend class FoldedDeltaMush;  // the same surface and deltas, the smoothing folded into the weights
     struct Frame {
         Vec3 tangent, bitangent, normal;
     };

@@ -1,7 +1,7 @@
 // Delta mush (Mancewicz et al. 2014): LBS, smoothed, with the rest mesh's details added
 // back in the smoothed surface's frames. Smooth, artist-friendly bends and twists, no
 // candy-wrapper kinks; CPU only (delta_mush.hpp).
-#include "core/skinning/delta_mush.hpp"
+#include "core/skinning/folded_delta_mush.hpp"
 #include "core/skinning/skinning_method.hpp"
 
 #include <stdexcept>
@@ -12,9 +12,9 @@ namespace marionette {
 namespace {
 
 void skinDeltaMush(const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options) {
-    const auto mush = deltaMush(in.character);
-    // The LBS result of the character's own rest mesh, straight into the output.
-    skinPacked(*packedSkin(in.character), BlendKind::LinearBlend, in.skinTransforms, out.positions, {}, options);
+    // The smoothing passes are folded into the weights (folded_delta_mush.hpp): one blend
+    // of the joints' matrices, then the frames.
+    const auto mush = foldedDeltaMush(in.character);
     // Corrected rest positions (pose-space deformation) ride along as offsets in the frames.
     thread_local std::vector<Vec3> offsetBuffer;
     std::span<const Vec3> offsets;
@@ -27,7 +27,7 @@ void skinDeltaMush(const SkinningInputs& in, const SkinningOutputs& out, const S
         for (std::size_t v = 0; v < rest.size(); ++v) offsetBuffer[v] = in.restPositions[v] - rest[v];
         offsets = offsetBuffer;
     }
-    mush->apply(out.positions, out.positions, out.normals, offsets, options);
+    mush->apply(in.skinTransforms, out.positions, out.normals, offsets, options);
 }
 
 }  // namespace
@@ -40,8 +40,7 @@ const SkinningMethod kDeltaMushSkinning{
     "delta mush (Mancewicz et al. 2014): smooth the LBS result, add the rest mesh's details back in its frames",
     nullptr,
     [](const Character& c) {
-        packedSkin(c);
-        deltaMush(c);
+        foldedDeltaMush(c);
     },
     skinDeltaMush,
 };

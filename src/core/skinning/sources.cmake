@@ -20,9 +20,13 @@ target_sources(marionette_core PRIVATE
   skinning/cor_centers.cpp
   skinning/mush_method.cpp
   skinning/delta_mush.cpp
+  skinning/folded_delta_mush.cpp
   skinning/tube_rig.cpp
 )
 # The CoR precomputation's inner loop is a reduction with a clamp: let OpenMP's simd pragma
 # vectorize the reduction (no OpenMP runtime is linked; -fopenmp-simd only honors the
 # pragma), and -fno-trapping-math the clamp (nothing here relies on floating-point traps).
 set_source_files_properties(skinning/cor_centers.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")
+# The folded delta mush's per-frame loops are written lane by lane for OpenMP's simd pragma
+# (-fopenmp-simd honors the pragma, no runtime), with its own per-instruction-set copies.
+set_source_files_properties(skinning/folded_delta_mush.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")

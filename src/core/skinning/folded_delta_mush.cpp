@@ -1,0 +1,461 @@
+#include "core/skinning/folded_delta_mush.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace marionette {
+
+namespace {
+
+constexpr int kLanes = 16;  // one AVX-512 register of floats; AVX2 and SSE take a block in steps
+constexpr std::size_t kBlocksPerTask = 256;  // 4096 vertices: below that another thread costs more than it saves
+
+std::size_t blocksOf(std::size_t count) { return (count + kLanes - 1) / kLanes; }
+
+void parallelBlocks(const SkinOptions& options, std::size_t blocks, const std::function<void(std::size_t, std::size_t)>& body) {
+    ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
+    const int threads = options.maxThreads > 0 ? std::min(options.maxThreads, pool.threadCount()) : pool.threadCount();
+    if (threads <= 1 || blocks < 2 * kBlocksPerTask) return body(0, blocks);
+    pool.parallelFor(blocks, std::max(kBlocksPerTask, (blocks + threads - 1) / threads), body);
+}
+
+// What the per-frame loops read and write, as plain pointers (the SIMD bodies below are
+// compiled once per instruction set and must see nothing else).
+struct FrameArgs {
+    // blend
+    const std::uint32_t* blendRow;
+    const std::int32_t* blendJoint;
+    const float *ux, *uy, *uz, *uw;
+    const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
+    int joints;
+    float *sx, *sy, *sz;  // smoothed positions, per welded vertex (whole blocks)
+    // faces
+    const std::int32_t *ta, *tb, *tc;
+    float *fx, *fy, *fz;  // unnormalized face normals (whole blocks)
+    // frames
+    const std::int32_t *vertexWelded, *firstNeighbor;
+    const std::uint32_t* fanRow;
+    const std::int32_t* fan;
+    const float *dx, *dy, *dz, *mx, *my, *mz;
+    std::size_t vertexCount;
+    float* outPositions;  // x y z per vertex
+    float* outNormals;    // same, or nullptr
+};
+
+// s_i = sum_j M_j u_ij over block b's rows.
+__attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::size_t b) {
+    float x[kLanes] = {}, y[kLanes] = {}, z[kLanes] = {};
+    const int J = a.joints;
+    const float* t = a.table;
+    for (std::uint32_t r = a.blendRow[b]; r < a.blendRow[b + 1]; ++r) {
+        const std::size_t o = std::size_t(r) * kLanes;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+            const int j = a.blendJoint[o + l];
+            const float px = a.ux[o + l], py = a.uy[o + l], pz = a.uz[o + l], pw = a.uw[o + l];
+            x[l] += t[0 * J + j] * px + t[3 * J + j] * py + t[6 * J + j] * pz + t[9 * J + j] * pw;
+            y[l] += t[1 * J + j] * px + t[4 * J + j] * py + t[7 * J + j] * pz + t[10 * J + j] * pw;
+            z[l] += t[2 * J + j] * px + t[5 * J + j] * py + t[8 * J + j] * pz + t[11 * J + j] * pw;
+        }
+    }
+    const std::size_t o = b * kLanes;
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) a.sx[o + l] = x[l], a.sy[o + l] = y[l], a.sz[o + l] = z[l];
+}
+
+__attribute__((always_inline)) inline void faceBlock(const FrameArgs& a, std::size_t b) {
+    const std::size_t o = b * kLanes;
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+        const int i = a.ta[o + l], j = a.tb[o + l], k = a.tc[o + l];
+        const float ex = a.sx[j] - a.sx[i], ey = a.sy[j] - a.sy[i], ez = a.sz[j] - a.sz[i];
+        const float gx = a.sx[k] - a.sx[i], gy = a.sy[k] - a.sy[i], gz = a.sz[k] - a.sz[i];
+        a.fx[o + l] = ey * gz - ez * gy;
+        a.fy[o + l] = ez * gx - ex * gz;
+        a.fz[o + l] = ex * gy - ey * gx;
+    }
+}
+
+// A frame the branch-free lanes could not build (a zero or non-finite normal, a tangent
+// too short): DeltaMush::frameAt's fallbacks, in scalar code.
+void frameFallback(const FrameArgs& a, std::size_t v, const Vec3& fanSum, Vec3& tangent, Vec3& bitangent, Vec3& normal) {
+    const float len = fanSum.norm();
+    normal = len > 0.0f && std::isfinite(len) ? Vec3(fanSum / len) : Vec3::UnitZ();
+    const int w = a.vertexWelded[v], f = a.firstNeighbor[v];
+    Vec3 t = Vec3::Zero();
+    if (f != w) {
+        const Vec3 edge(a.sx[f] - a.sx[w], a.sy[f] - a.sy[w], a.sz[f] - a.sz[w]);
+        t = edge - normal.dot(edge) * normal;
+        if (!(t.norm() > 1e-6f * edge.norm())) t = Vec3::Zero();
+    }
+    tangent = t.isZero() ? normal.unitOrthogonal() : Vec3(t.normalized());
+    bitangent = normal.cross(tangent);
+}
+
+__attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::size_t b) {
+    float nx[kLanes] = {}, ny[kLanes] = {}, nz[kLanes] = {};
+    for (std::uint32_t r = a.fanRow[b]; r < a.fanRow[b + 1]; ++r) {
+        const std::size_t o = std::size_t(r) * kLanes;
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) {
+            const int t = a.fan[o + l];
+            nx[l] += a.fx[t], ny[l] += a.fy[t], nz[l] += a.fz[t];
+        }
+    }
+    float px[kLanes], py[kLanes], pz[kLanes], qx[kLanes], qy[kLanes], qz[kLanes];
+    int ok[kLanes];
+    const std::size_t o = b * kLanes;
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+        const float len2 = nx[l] * nx[l] + ny[l] * ny[l] + nz[l] * nz[l];
+        const bool okNormal = len2 > 0.0f && len2 <= 3.0e38f;  // false for NaN too
+        const float invN = 1.0f / std::sqrt(okNormal ? len2 : 1.0f);
+        const float n0 = nx[l] * invN, n1 = ny[l] * invN, n2 = nz[l] * invN;
+        const int w = a.vertexWelded[o + l], f = a.firstNeighbor[o + l];
+        const float e0 = a.sx[f] - a.sx[w], e1 = a.sy[f] - a.sy[w], e2 = a.sz[f] - a.sz[w];
+        const float dn = n0 * e0 + n1 * e1 + n2 * e2;
+        float t0 = e0 - dn * n0, t1 = e1 - dn * n1, t2 = e2 - dn * n2;
+        const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0 * e0 + e1 * e1 + e2 * e2;
+        const bool okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
+        const float invT = 1.0f / std::sqrt(okTangent ? tt : 1.0f);
+        t0 *= invT, t1 *= invT, t2 *= invT;
+        const float b0 = n1 * t2 - n2 * t1, b1 = n2 * t0 - n0 * t2, b2 = n0 * t1 - n1 * t0;
+        const float d0 = a.dx[o + l], d1 = a.dy[o + l], d2 = a.dz[o + l];
+        px[l] = a.sx[w] + d0 * t0 + d1 * b0 + d2 * n0;
+        py[l] = a.sy[w] + d0 * t1 + d1 * b1 + d2 * n1;
+        pz[l] = a.sz[w] + d0 * t2 + d1 * b2 + d2 * n2;
+        const float m0 = a.mx[o + l], m1 = a.my[o + l], m2 = a.mz[o + l];
+        qx[l] = m0 * t0 + m1 * b0 + m2 * n0;
+        qy[l] = m0 * t1 + m1 * b1 + m2 * n1;
+        qz[l] = m0 * t2 + m1 * b2 + m2 * n2;
+        ok[l] = okNormal && okTangent;
+    }
+    const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, a.vertexCount - o));
+    for (int l = 0; l < lanes; ++l) {
+        if (!ok[l]) {
+            Vec3 t, bt, n;
+            frameFallback(a, o + l, Vec3(nx[l], ny[l], nz[l]), t, bt, n);
+            const int w = a.vertexWelded[o + l];
+            const Vec3 p = Vec3(a.sx[w], a.sy[w], a.sz[w]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
+            const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
+            px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
+        }
+        float* out = a.outPositions + 3 * (o + l);
+        out[0] = px[l], out[1] = py[l], out[2] = pz[l];
+        if (a.outNormals) {
+            float* on = a.outNormals + 3 * (o + l);
+            on[0] = qx[l], on[1] = qy[l], on[2] = qz[l];
+        }
+    }
+}
+
+enum class Stage { Blend, Faces, Frames };
+
+__attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs& a, std::size_t b0, std::size_t b1) {
+    for (std::size_t b = b0; b < b1; ++b) {
+        if (stage == Stage::Blend) blendBlock(a, b);
+        else if (stage == Stage::Faces) faceBlock(a, b);
+        else frameBlock(a, b);
+    }
+}
+
+// Compiled for AVX-512, for AVX2 + FMA and for the x86-64 baseline; the best the CPU (and
+// SkinOptions::simd) allows is used.
+using StageFn = void (*)(Stage, const FrameArgs&, std::size_t, std::size_t);
+__attribute__((target("arch=x86-64-v4"))) void runStageAvx512(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
+    runStage(s, a, b0, b1);
+}
+__attribute__((target("arch=x86-64-v3"))) void runStageAvx2(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
+    runStage(s, a, b0, b1);
+}
+void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage(s, a, b0, b1); }
+
+StageFn stageFor(SimdLevel level) {
+    if (level == SimdLevel::Best || !simdLevelSupported(level)) level = bestSimdLevel();
+    // x86-64-v4 asks for AVX-512 F, VL, BW, DQ and CD; v3 for AVX2, FMA, BMI and the like.
+    if (level == SimdLevel::Avx512 && __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512dq"))
+        return runStageAvx512;
+    if (level != SimdLevel::Sse2 && simdLevelSupported(SimdLevel::Avx2) && __builtin_cpu_supports("bmi2"))
+        return runStageAvx2;
+    return runStageBaseline;
+}
+
+// One entry of u: a joint and its 4-vector (double while it is built).
+struct FoldEntry {
+    std::uint32_t vertex;
+    double x, y, z, w;
+};
+
+}  // namespace
+
+FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Mesh& mesh, const SkinWeights& weights,
+                                 float prune, ThreadPool* poolOption)
+    : mush_(std::move(mush)) {
+    const DeltaMush& d = *mush_;
+    const std::size_t n = d.welded_.size(), wn = d.offsets_.size() - 1;
+    if (mesh.positions.size() != n || static_cast<std::size_t>(weights.vertexCount()) != n)
+        throw std::invalid_argument("folded delta mush: " + std::to_string(mesh.positions.size()) + " positions and " +
+                                    std::to_string(weights.vertexCount()) + " weight rows for " + std::to_string(n) +
+                                    " vertices");
+    weldedCount_ = wn;
+    jointCount_ = 1;
+    for (std::uint32_t j : weights.joints) jointCount_ = std::max(jointCount_, static_cast<int>(j) + 1);
+
+    // u_j for each joint j: its weighted rest positions, smoothed N times, one joint at a
+    // time (the smoothing is linear, so the joints never mix) over the region the N passes
+    // can reach from the joint's own vertices.
+    std::vector<std::vector<FoldEntry>> perJoint(static_cast<std::size_t>(jointCount_));
+    std::atomic<int> nextJoint{0};
+    ThreadPool& pool = poolOption ? *poolOption : ThreadPool::shared();
+    const int iterations = d.options_.iterations;
+    const double step = d.options_.step;
+    pool.run(pool.threadCount(), [&](int) {
+        std::vector<double> f(4 * wn), g(4 * wn);
+        std::vector<std::uint8_t> inRegion(wn);
+        std::vector<std::uint32_t> region, grown;
+        for (int j; (j = nextJoint.fetch_add(1)) < jointCount_;) {
+            std::fill(f.begin(), f.end(), 0.0);
+            std::fill(inRegion.begin(), inRegion.end(), 0);
+            region.clear();
+            for (std::size_t w = 0; w < wn; ++w) {
+                const std::uint32_t v = d.representative_[w];
+                for (auto i = weights.offsets[v]; i < weights.offsets[v + 1]; ++i)
+                    if (weights.joints[i] == std::uint32_t(j) && weights.weights[i] != 0.0f) {
+                        const double wt = weights.weights[i];
+                        for (int c = 0; c < 3; ++c) f[4 * w + c] = wt * mesh.positions[v][c];
+                        f[4 * w + 3] = wt;
+                        inRegion[w] = 1;
+                        region.push_back(static_cast<std::uint32_t>(w));
+                    }
+            }
+            if (region.empty()) continue;
+            for (int it = 0; it < iterations; ++it) {
+                // The region grows by one ring a pass: what this pass can make non-zero.
+                grown.clear();
+                for (std::uint32_t w : region)
+                    for (std::uint32_t k = d.offsets_[w]; k < d.offsets_[w + 1]; ++k)
+                        if (!inRegion[d.neighbors_[k]]) {
+                            inRegion[d.neighbors_[k]] = 1;
+                            grown.push_back(d.neighbors_[k]);
+                        }
+                region.insert(region.end(), grown.begin(), grown.end());
+                for (std::uint32_t w : region) {
+                    const std::uint32_t k0 = d.offsets_[w], k1 = d.offsets_[w + 1];
+                    double s[4] = {0, 0, 0, 0};
+                    for (std::uint32_t k = k0; k < k1; ++k)
+                        for (int c = 0; c < 4; ++c) s[c] += f[4 * std::size_t(d.neighbors_[k]) + c];
+                    for (int c = 0; c < 4; ++c) {
+                        const double self = f[4 * std::size_t(w) + c];
+                        g[4 * std::size_t(w) + c] = k1 == k0 ? self : self + (step / double(k1 - k0) * s[c] - step * self);
+                    }
+                }
+                for (std::uint32_t w : region)
+                    for (int c = 0; c < 4; ++c) f[4 * std::size_t(w) + c] = g[4 * std::size_t(w) + c];
+            }
+            auto& out = perJoint[static_cast<std::size_t>(j)];
+            for (std::uint32_t w : region) {
+                const double* e = &f[4 * std::size_t(w)];
+                if (e[0] != 0 || e[1] != 0 || e[2] != 0 || e[3] != 0) out.push_back({w, e[0], e[1], e[2], e[3]});
+            }
+        }
+    });
+
+    // Per welded vertex: its entries, the tiny ones folded into the heaviest.
+    struct Kept {
+        std::int32_t joint;
+        double x, y, z, w;
+    };
+    std::vector<std::vector<Kept>> rows(wn);
+    for (int j = 0; j < jointCount_; ++j)
+        for (const FoldEntry& e : perJoint[static_cast<std::size_t>(j)]) rows[e.vertex].push_back({j, e.x, e.y, e.z, e.w});
+    // A vertex keeps its own influences whatever their size (so that without smoothing it
+    // is LBS exactly); what smoothing brought in from its neighbors may be pruned.
+    auto ownInfluence = [&](std::size_t w, std::int32_t joint) {
+        const std::uint32_t v = d.representative_[w];
+        for (auto i = weights.offsets[v]; i < weights.offsets[v + 1]; ++i)
+            if (weights.joints[i] == std::uint32_t(joint) && weights.weights[i] != 0.0f) return true;
+        return false;
+    };
+    for (std::size_t w = 0; w < wn; ++w) {
+        auto& row = rows[w];
+        if (row.empty()) continue;
+        std::sort(row.begin(), row.end(), [](const Kept& p, const Kept& q) { return std::abs(p.w) > std::abs(q.w); });
+        const double least = std::abs(row[0].w) * prune;
+        std::vector<Kept> kept{row[0]};
+        for (std::size_t r = 1; r < row.size(); ++r) {
+            if (std::abs(row[r].w) >= least || ownInfluence(w, row[r].joint)) {
+                kept.push_back(row[r]);
+                continue;
+            }
+            kept[0].x += row[r].x, kept[0].y += row[r].y, kept[0].z += row[r].z, kept[0].w += row[r].w;
+        }
+        row = std::move(kept);
+    }
+    const std::size_t weldedBlocks = blocksOf(wn);
+    blendRow_.assign(1, 0);
+    for (std::size_t b = 0; b < weldedBlocks; ++b) {
+        std::size_t widest = 0;
+        for (std::size_t w = b * kLanes; w < std::min(wn, (b + 1) * kLanes); ++w) widest = std::max(widest, rows[w].size());
+        const std::size_t first = blendRow_.back();
+        blendRow_.push_back(static_cast<std::uint32_t>(first + widest));
+        for (auto* v : {&ux_, &uy_, &uz_, &uw_}) v->resize((first + widest) * kLanes, 0.0f);
+        blendJoint_.resize((first + widest) * kLanes, 0);
+        for (std::size_t w = b * kLanes; w < std::min(wn, (b + 1) * kLanes); ++w)
+            for (std::size_t r = 0; r < rows[w].size(); ++r) {
+                const std::size_t o = (first + r) * kLanes + (w - b * kLanes);
+                const Kept& e = rows[w][r];
+                blendJoint_[o] = e.joint;
+                ux_[o] = float(e.x), uy_[o] = float(e.y), uz_[o] = float(e.z), uw_[o] = float(e.w);
+            }
+    }
+
+    // Triangles, padded with (0, 0, 0) to whole blocks and one more.
+    triangleCount_ = d.triangles_.size();
+    const std::size_t paddedTriangles = (triangleCount_ / kLanes + 1) * kLanes;
+    for (auto* v : {&ta_, &tb_, &tc_}) v->assign(paddedTriangles, 0);
+    for (std::size_t t = 0; t < triangleCount_; ++t) {
+        ta_[t] = static_cast<std::int32_t>(d.triangles_[t][0]);
+        tb_[t] = static_cast<std::int32_t>(d.triangles_[t][1]);
+        tc_[t] = static_cast<std::int32_t>(d.triangles_[t][2]);
+    }
+
+    // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
+    // the rest pose gives the rest mesh back to float rounding of the rest positions, not
+    // of ten smoothing passes; its frames and each vertex's delta and normal in them.
+    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(3 * weldedBlocks * kLanes);
+    for (int e : {0, 4, 8}) std::fill_n(identity.begin() + e * std::size_t(jointCount_), jointCount_, 1.0f);
+    FrameArgs blend{};
+    blend.blendRow = blendRow_.data();
+    blend.blendJoint = blendJoint_.data();
+    blend.ux = ux_.data(), blend.uy = uy_.data(), blend.uz = uz_.data(), blend.uw = uw_.data();
+    blend.table = identity.data();
+    blend.joints = jointCount_;
+    blend.sx = smoothedRest.data(), blend.sy = blend.sx + weldedBlocks * kLanes, blend.sz = blend.sy + weldedBlocks * kLanes;
+    runStageBaseline(Stage::Blend, blend, 0, weldedBlocks);
+    std::vector<float> p(4 * wn, 0.0f);
+    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.sx[w], p[4 * w + 1] = blend.sy[w], p[4 * w + 2] = blend.sz[w];
+    restFrames_.resize(wn);
+    for (std::size_t w = 0; w < wn; ++w) restFrames_[w] = d.frameAt(p, static_cast<std::uint32_t>(w));
+    std::vector<Vec3> restNormals;
+    vertexNormals(mesh.positions, mesh.triangles, restNormals);
+
+    // Vertices: welded vertex, first neighbor, fan, delta, normal.
+    const std::size_t vertexBlocks = blocksOf(n), paddedVertices = vertexBlocks * kLanes;
+    vertexWelded_.assign(paddedVertices, 0);
+    firstNeighbor_.assign(paddedVertices, 0);
+    for (auto* v : {&dx_, &dy_, &dz_, &nx_, &ny_, &nz_}) v->assign(paddedVertices, 0.0f);
+    for (std::size_t v = 0; v < n; ++v) {
+        const std::uint32_t w = d.welded_[v];
+        vertexWelded_[v] = static_cast<std::int32_t>(w);
+        firstNeighbor_[v] = static_cast<std::int32_t>(d.offsets_[w + 1] > d.offsets_[w] ? d.neighbors_[d.offsets_[w]] : w);
+        const DeltaMush::Frame& f = restFrames_[w];
+        const Vec3 delta = mesh.positions[v] - Vec3(p[4 * w], p[4 * w + 1], p[4 * w + 2]);
+        dx_[v] = f.tangent.dot(delta), dy_[v] = f.bitangent.dot(delta), dz_[v] = f.normal.dot(delta);
+        const Vec3& rn = restNormals[v];
+        nx_[v] = f.tangent.dot(rn), ny_[v] = f.bitangent.dot(rn), nz_[v] = f.normal.dot(rn);
+    }
+    fanRow_.assign(1, 0);
+    for (std::size_t b = 0; b < vertexBlocks; ++b) {
+        std::uint32_t widest = 0;
+        for (std::size_t v = b * kLanes; v < std::min(n, (b + 1) * kLanes); ++v) {
+            const std::uint32_t w = d.welded_[v];
+            widest = std::max(widest, d.fanOffsets_[w + 1] - d.fanOffsets_[w]);
+        }
+        const std::size_t first = fanRow_.back();
+        fanRow_.push_back(static_cast<std::uint32_t>(first + widest));
+        fan_.resize((first + widest) * kLanes, static_cast<std::int32_t>(triangleCount_));  // a zero normal
+        for (std::size_t v = b * kLanes; v < std::min(n, (b + 1) * kLanes); ++v) {
+            const std::uint32_t w = d.welded_[v];
+            for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k)
+                fan_[(first + k - d.fanOffsets_[w]) * kLanes + (v - b * kLanes)] =
+                    static_cast<std::int32_t>(d.fanTriangles_[k]);
+        }
+    }
+}
+
+double FoldedDeltaMush::meanEntries() const {
+    std::size_t entries = 0;
+    for (float w : uw_) entries += w != 0.0f;
+    return weldedCount_ ? double(entries) / double(weldedCount_) : 0.0;
+}
+
+void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions, std::span<Vec3> normals,
+                            std::span<const Vec3> restOffsets, const SkinOptions& options) const {
+    const std::size_t n = vertexWelded_.empty() ? 0 : mush_->welded_.size();
+    if (m.size() < static_cast<std::size_t>(jointCount_) || positions.size() != n ||
+        (!normals.empty() && normals.size() != n) || (!restOffsets.empty() && restOffsets.size() != n))
+        throw std::invalid_argument("delta mush: " + std::to_string(m.size()) + " transforms for " +
+                                    std::to_string(jointCount_) + " joints, spans of " + std::to_string(positions.size()) +
+                                    ", " + std::to_string(normals.size()) + " and " + std::to_string(restOffsets.size()) +
+                                    " for " + std::to_string(n) + " vertices");
+    if (n == 0) return;
+    // Reused: no allocation per frame once warm. (Named through references: a lambda
+    // running on a worker would otherwise see that thread's own thread_local copies.)
+    thread_local std::vector<float> tableBuffer, smoothedBuffer, faceBuffer, deltaBuffer;
+    std::vector<float>& table = tableBuffer;
+    std::vector<float>& smoothed = smoothedBuffer;
+    std::vector<float>& faces = faceBuffer;
+    const int J = jointCount_;
+    table.resize(12 * std::size_t(J));
+    for (int j = 0; j < J; ++j) {
+        const auto l = m[j].linear();
+        const auto t = m[j].translation();
+        for (int c = 0; c < 3; ++c)
+            for (int r = 0; r < 3; ++r) table[(3 * c + r) * std::size_t(J) + j] = l(r, c);
+        for (int r = 0; r < 3; ++r) table[(9 + r) * std::size_t(J) + j] = t(r);
+    }
+    const std::size_t weldedPadded = blocksOf(weldedCount_) * kLanes, trianglesPadded = ta_.size();
+    smoothed.resize(3 * weldedPadded);
+    faces.resize(3 * trianglesPadded);
+
+    FrameArgs a{};
+    a.blendRow = blendRow_.data();
+    a.blendJoint = blendJoint_.data();
+    a.ux = ux_.data(), a.uy = uy_.data(), a.uz = uz_.data(), a.uw = uw_.data();
+    a.table = table.data();
+    a.joints = J;
+    a.sx = smoothed.data(), a.sy = a.sx + weldedPadded, a.sz = a.sy + weldedPadded;
+    a.ta = ta_.data(), a.tb = tb_.data(), a.tc = tc_.data();
+    a.fx = faces.data(), a.fy = a.fx + trianglesPadded, a.fz = a.fy + trianglesPadded;
+    a.vertexWelded = vertexWelded_.data(), a.firstNeighbor = firstNeighbor_.data();
+    a.fanRow = fanRow_.data(), a.fan = fan_.data();
+    a.dx = dx_.data(), a.dy = dy_.data(), a.dz = dz_.data();
+    a.mx = nx_.data(), a.my = ny_.data(), a.mz = nz_.data();
+    a.vertexCount = n;
+    a.outPositions = positions.data()->data();
+    a.outNormals = normals.empty() ? nullptr : normals.data()->data();
+    if (!restOffsets.empty()) {
+        // Corrected rest positions (pose-space deformation): their offsets, taken into the
+        // smoothed rest frames, ride along with the deltas.
+        std::vector<float>& delta = deltaBuffer;
+        const std::size_t padded = dx_.size();
+        delta.assign(3 * padded, 0.0f);
+        for (std::size_t v = 0; v < n; ++v) {
+            const DeltaMush::Frame& r = restFrames_[mush_->welded_[v]];
+            const Vec3& o = restOffsets[v];
+            delta[v] = dx_[v] + r.tangent.dot(o);
+            delta[padded + v] = dy_[v] + r.bitangent.dot(o);
+            delta[2 * padded + v] = dz_[v] + r.normal.dot(o);
+        }
+        a.dx = delta.data(), a.dy = a.dx + padded, a.dz = a.dy + padded;
+    }
+
+    static_assert(sizeof(Vec3) == 3 * sizeof(float), "outputs are written as packed x y z");
+    const StageFn run = stageFor(options.simd);
+    parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
+    parallelBlocks(options, trianglesPadded / kLanes, [&](std::size_t b0, std::size_t b1) { run(Stage::Faces, a, b0, b1); });
+    parallelBlocks(options, blocksOf(n), [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); });
+}
+
+std::shared_ptr<const FoldedDeltaMush> foldedDeltaMush(const Character& c) {
+    return c.derived.get<FoldedDeltaMush>("delta mush, folded", [&] {
+        return std::make_shared<const FoldedDeltaMush>(deltaMush(c), c.mesh, c.weights);
+    });
+}
+
+}  // namespace marionette

@@ -1,0 +1,125 @@
+// The folded delta mush (the `mush` method's kernel) against DeltaMush::apply, the
+// reference that smooths the LBS result pass by pass: on the course models and a tube rig,
+// bent, with normals, on every instruction set and on several threads; and with pose-space
+// offsets.
+#include <gtest/gtest.h>
+
+#include "core/pose/forward_kinematics.hpp"
+#include "core/skinning/folded_delta_mush.hpp"
+#include "core/skinning/tube_rig.hpp"
+#include "test_support.hpp"
+
+using namespace marionette;
+
+namespace {
+
+AffineList bentTransforms(const Character& c) {
+    Pose pose = Pose::rest(c.skeleton);
+    for (int j = 1; j < c.skeleton.size(); ++j)
+        setJointEuler(c.skeleton, pose, j, Vec3(0.5f * std::sin(float(j)), 0.4f, -0.6f * std::cos(float(j))));
+    AffineList world, m;
+    forwardKinematics(c.skeleton, pose, world);
+    skinningTransforms(world, c.inverseBinds, m);
+    return m;
+}
+
+// The largest distance between folded and reference positions, over the bounding box's
+// diagonal, and the largest angle between their normals (radians).
+struct Gap {
+    double position = 0, normal = 0;
+};
+
+Gap compare(const Character& c, const AffineList& m, const SkinOptions& options, std::span<const Vec3> offsets = {},
+            float prune = FoldedDeltaMush::kDefaultPrune) {
+    const auto mush = deltaMush(c);
+    std::vector<Vec3> lbs, ref(lbs.size()), refN;
+    skinCharacter(method("lbs"), c, m, lbs);
+    ref.resize(lbs.size());
+    refN.resize(lbs.size());
+    mush->apply(lbs, ref, refN, offsets, {});
+    const FoldedDeltaMush folded(mush, c.mesh, c.weights, prune);
+    std::vector<Vec3> p(lbs.size()), n(lbs.size());
+    folded.apply(m, p, n, offsets, options);
+    const double diagonal = 2.0 * boundsOf(c.mesh.positions).radius();
+    Gap gap;
+    for (std::size_t v = 0; v < p.size(); ++v) {
+        gap.position = std::max(gap.position, double((p[v] - ref[v]).norm()) / diagonal);
+        gap.normal = std::max(gap.normal, double(std::acos(std::clamp(n[v].dot(refN[v]), -1.0f, 1.0f))));
+    }
+    return gap;
+}
+
+CharacterPtr tube() {
+    TubeRigSpec spec;
+    spec.joints = 6;
+    spec.influences = 3;
+    spec.rings = 60;
+    spec.sides = 24;
+    return makeTubeRig(spec);
+}
+
+}  // namespace
+
+TEST(FoldedDeltaMush, MatchesTheReferenceOnTheCourseModels) {
+    SKIP_WITHOUT_COURSE_DATA();
+    for (int model = 1; model <= 4; ++model) {
+        const CharacterPtr c = loadCourseModel(model);
+        const Gap gap = compare(*c, bentTransforms(*c), {});
+        // Measured: at most 7e-6 of the diagonal and 1e-3 radians (0.06 degrees).
+        EXPECT_LE(gap.position, 1.5e-5) << "Model" << model;
+        EXPECT_LE(gap.normal, 2e-3) << "Model" << model;
+    }
+}
+
+TEST(FoldedDeltaMush, MatchesTheReferenceOnEveryInstructionSetAndThreadCount) {
+    const CharacterPtr c = tube();
+    const AffineList m = bentTransforms(*c);
+    ThreadPool pool(3);
+    for (SimdLevel simd : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512})
+        for (int threads : {1, 3}) {
+            SkinOptions options;
+            options.simd = simd;
+            options.pool = &pool;
+            options.maxThreads = threads;
+            const Gap gap = compare(*c, m, options);
+            EXPECT_LE(gap.position, 1.5e-5) << simdLevelName(simd) << " " << threads;
+            EXPECT_LE(gap.normal, 2e-3) << simdLevelName(simd) << " " << threads;
+        }
+}
+
+TEST(FoldedDeltaMush, WithoutPruningItIsTheReferenceToFloatRounding) {
+    const CharacterPtr c = tube();
+    const AffineList m = bentTransforms(*c);
+    const auto mush = deltaMush(*c);
+    std::vector<Vec3> lbs, ref;
+    skinCharacter(method("lbs"), *c, m, lbs);
+    ref.resize(lbs.size());
+    mush->apply(lbs, ref, {}, {}, {});
+    const FoldedDeltaMush exact(mush, c->mesh, c->weights, 0.0f);
+    std::vector<Vec3> p(lbs.size());
+    exact.apply(m, p, {}, {}, {});
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    for (std::size_t v = 0; v < p.size(); ++v) ASSERT_LE((p[v] - ref[v]).norm(), 2e-6 * diagonal) << v;
+    // Pruning keeps fewer entries than LBS's influences smoothed ten times.
+    const FoldedDeltaMush pruned(mush, c->mesh, c->weights);
+    EXPECT_LT(pruned.meanEntries(), exact.meanEntries());
+}
+
+TEST(FoldedDeltaMush, CarriesRestOffsetsAsTheReferenceDoes) {
+    const CharacterPtr c = tube();
+    std::vector<Vec3> offsets(c->mesh.positions.size(), Vec3::Zero());
+    for (std::size_t v = 0; v < offsets.size(); v += 7) offsets[v] = Vec3(0.01f, -0.02f, 0.015f);
+    const Gap gap = compare(*c, bentTransforms(*c), {}, offsets);
+    EXPECT_LE(gap.position, 1.5e-5);
+}
+
+TEST(FoldedDeltaMush, RejectsTooFewTransformsAndWrongSpans) {
+    const CharacterPtr c = tube();
+    const auto folded = foldedDeltaMush(*c);
+    const AffineList m = bentTransforms(*c);
+    std::vector<Vec3> p(c->mesh.positions.size()), shortSpan(3);
+    EXPECT_THROW(folded->apply(std::span<const Affine>(m).first(2), p, {}, {}, {}), std::invalid_argument);
+    EXPECT_THROW(folded->apply(m, shortSpan, {}, {}, {}), std::invalid_argument);
+    EXPECT_NO_THROW(folded->apply(m, p, {}, {}, {}));
+}
+
