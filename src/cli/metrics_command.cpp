@@ -42,6 +42,12 @@ std::string unsignedPercent(double fraction) {
 
 nlohmann::json spreadJson(const Spread& s) { return {{"max", s.max}, {"mean", s.mean}, {"p95", s.p95}}; }
 
+// A face by its index and its corners, as the OBJ's vertex order numbers them (from 0).
+nlohmann::json faceJson(const Character& c, int face) {
+    const Triangle& t = c.mesh.triangles[static_cast<std::size_t>(face)];
+    return {{"index", face}, {"vertices", {t[0], t[1], t[2]}}};
+}
+
 void printJson(const Character& c, const MetricsArgs& args, const MetricsBasis& basis,
                const std::vector<MethodMetrics>& results) {
     const MeshParts& parts = basis.parts();
@@ -66,6 +72,8 @@ void printJson(const Character& c, const MetricsArgs& args, const MetricsBasis& 
         j["strain"] = spreadJson(m.strain);
         j["areaChange"] = spreadJson(m.areaChange);
         j["maxNormalDeviationDegrees"] = m.maxNormalDeviationDegrees;
+        j["flippedFaces"] = m.flippedFaces;
+        j["worstNormalFace"] = m.worstNormalFace < 0 ? nlohmann::json(nullptr) : faceJson(c, m.worstNormalFace);
         nlohmann::json regions = nlohmann::json::array();
         for (const RegionVolume& region : m.regions)
             regions.push_back({{"joint", region.joint},
@@ -100,18 +108,26 @@ void printText(const Character& c, const MetricsArgs& args, const MetricsBasis& 
     std::printf("strain: |edge length / rest length - 1|; area: |triangle area / rest area - 1|; normals: the largest "
                 "angle between a face's normal and %s's\n\n",
                 args.reference.c_str());
-    std::printf("%-6s %9s | %-23s | %-23s | %s\n", "method", "volume", "   edge strain", "   area change", "normal dev");
-    std::printf("%-6s %9s | %7s %7s %7s | %7s %7s %7s | %s\n", "", "change", "max", "mean", "p95", "max", "mean", "p95",
-                "(degrees)");
+    std::printf("%-6s %9s | %-23s | %-23s | %-10s | %s\n", "method", "volume", "   edge strain", "   area change",
+                "normal dev", "flipped");
+    std::printf("%-6s %9s | %7s %7s %7s | %7s %7s %7s | %10s | %s\n", "", "change", "max", "mean", "p95", "max", "mean",
+                "p95", "(degrees)", "(> 90 deg)");
     for (const MethodMetrics& r : results) {
         const DeformationMetrics& m = r.metrics;
-        std::printf("%-6s %9s | %7s %7s %7s | %7s %7s %7s | %8.2f\n", r.method->id,
+        std::printf("%-6s %9s | %7s %7s %7s | %7s %7s %7s | %10.2f | %d\n", r.method->id,
                     parts.closedCount() > 0 ? percent(m.volumeChange()).c_str() : "n/a",
                     unsignedPercent(m.strain.max).c_str(), unsignedPercent(m.strain.mean).c_str(),
                     unsignedPercent(m.strain.p95).c_str(), unsignedPercent(m.areaChange.max).c_str(),
                     unsignedPercent(m.areaChange.mean).c_str(), unsignedPercent(m.areaChange.p95).c_str(),
-                    m.maxNormalDeviationDegrees);
+                    m.maxNormalDeviationDegrees, m.flippedFaces);
     }
+    for (const MethodMetrics& r : results)
+        if (r.metrics.worstNormalFace >= 0 && r.metrics.maxNormalDeviationDegrees > 0) {
+            const Triangle& t = c.mesh.triangles[static_cast<std::size_t>(r.metrics.worstNormalFace)];
+            std::printf("%s: the worst face is %d (vertices %u %u %u, from 0), %.2f degrees off %s\n", r.method->id,
+                        r.metrics.worstNormalFace, t[0], t[1], t[2], r.metrics.maxNormalDeviationDegrees,
+                        args.reference.c_str());
+        }
     if (results.empty() || results[0].metrics.regions.empty()) return;
     std::printf("\nvolume change of each joint's region (the surface it dominates, closed over its cuts):\n");
     std::printf("%-20s", "joint");

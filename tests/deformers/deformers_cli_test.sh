@@ -29,6 +29,8 @@ grep -Eq '^13 joint13 +[-+]' "$tmp/metrics" && ok || bad "metrics: no row for jo
 grep -q '"id": "cor"' "$tmp/metrics.json" && grep -q '"id": "lbs"' "$tmp/metrics.json" && ok || bad "metrics --json methods"
 grep -q '"id": "dqs"' "$tmp/metrics.json" && bad "metrics --json: a method not asked for" || ok
 grep -q '"closed": true' "$tmp/metrics.json" && grep -q '"volumeChange"' "$tmp/metrics.json" && ok || bad "metrics --json fields"
+grep -q '"flippedFaces": [0-9]' "$tmp/metrics.json" && grep -q '"worstNormalFace"' "$tmp/metrics.json" && ok || bad "metrics --json: flipped faces"
+grep -Eq '^cor: the worst face is [0-9]+ \(vertices [0-9]+ [0-9]+ [0-9]+, from 0\)' "$tmp/metrics" && ok || bad "metrics: the worst face not named"
 # At rest nothing changes: every volume change is +0.00%.
 "$M" metrics "$C/Model1" >"$tmp/rest" && ok || bad "metrics at rest"
 grep -E '^(lbs|dqs|cor|mush) ' "$tmp/rest" | grep -Evq '^[a-z]+ +[-+]0\.00%' && bad "metrics at rest: a volume changed" || ok

@@ -130,6 +130,30 @@ TEST(DeformationMetrics, NormalDeviationIsTheTurnAngle) {
     EXPECT_NEAR(d.maxNormalDeviationDegrees, 30.0, 1e-4);
 }
 
+TEST(DeformationMetrics, FlippedFacesAreCountedAndTheWorstNamed) {
+    const CharacterPtr c = cube();
+    const MetricsBasis basis(*c);
+    // Against itself nothing flips, and there is no worst face.
+    DeformationMetrics d = basis.measure(c->mesh.positions, c->mesh.positions);
+    EXPECT_EQ(d.flippedFaces, 0);
+    EXPECT_EQ(d.worstNormalFace, -1);
+    // Mirrored in x (p -> (-x, y, z)), a triangle's computed normal becomes -M n: the four
+    // triangles facing +-x keep theirs, the eight facing +-y and +-z turn by 180 degrees.
+    std::vector<Vec3> mirrored = c->mesh.positions;
+    for (Vec3& p : mirrored) p.x() = -p.x();
+    d = basis.measure(mirrored, c->mesh.positions);
+    EXPECT_EQ(d.flippedFaces, 8);
+    EXPECT_NEAR(d.maxNormalDeviationDegrees, 180.0, 1e-3);
+    ASSERT_GE(d.worstNormalFace, 0);
+    const Triangle& worst = c->mesh.triangles[static_cast<std::size_t>(d.worstNormalFace)];
+    const Vec3 n = (c->mesh.positions[worst[1]] - c->mesh.positions[worst[0]])
+                       .cross(c->mesh.positions[worst[2]] - c->mesh.positions[worst[0]]);
+    EXPECT_NEAR(n.x(), 0.0f, 1e-6f) << "the worst face is one of those that flipped";
+    // A turn by 30 degrees flips nothing.
+    const Affine turn(Eigen::AngleAxisf(float(kPi / 6), Vec3::UnitZ()));
+    EXPECT_EQ(basis.measure(transformed(c->mesh.positions, turn), c->mesh.positions).flippedFaces, 0);
+}
+
 TEST(DeformationMetrics, CylinderVolumeAndStretch) {
     const TubeRigSpec spec = cylinderSpec();
     const CharacterPtr c = makeTubeRig(spec);

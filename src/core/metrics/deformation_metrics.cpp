@@ -170,12 +170,15 @@ DeformationMetrics MetricsBasis::measure(std::span<const Vec3> posed, std::span<
 
     if (!reference.empty()) {
         double worst = 0;
-        for (const Triangle& t : mesh.triangles) {
+        for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+            const Triangle& t = mesh.triangles[f];
             const Eigen::Vector3d n = (posed[t[1]] - posed[t[0]]).cross(posed[t[2]] - posed[t[0]]).cast<double>();
             const Eigen::Vector3d r =
                 (reference[t[1]] - reference[t[0]]).cross(reference[t[2]] - reference[t[0]]).cast<double>();
             if (n.norm() <= 0 || r.norm() <= 0) continue;  // a collapsed face has no normal to compare
-            worst = std::max(worst, std::atan2(n.cross(r).norm(), n.dot(r)));
+            const double angle = std::atan2(n.cross(r).norm(), n.dot(r));
+            m.flippedFaces += n.dot(r) < 0;  // more than 90 degrees
+            if (angle > worst) worst = angle, m.worstNormalFace = static_cast<int>(f);
         }
         m.maxNormalDeviationDegrees = worst * 180.0 / 3.14159265358979323846;
     }

@@ -12,7 +12,8 @@
 //  - edge-length strain |l / l_rest - 1| over the mesh's edges: max, mean, 95th percentile;
 //  - triangle area change |A / A_rest - 1|: max, mean, 95th percentile;
 //  - normal deviation: the largest angle between a face's normal and the same face's under
-//    a reference method's result.
+//    a reference method's result, which face that is, and how many faces turn by more than
+//    90 degrees (flip) against the reference.
 #pragma once
 
 #include <memory>
@@ -42,6 +43,8 @@ struct DeformationMetrics {
     std::vector<RegionVolume> regions;  // joints that dominate some vertex, in index order
     Spread strain, areaChange;
     double maxNormalDeviationDegrees = 0;  // against the reference; 0 without one
+    int worstNormalFace = -1;              // the face of that deviation (a triangle index); -1 without one
+    int flippedFaces = 0;                  // faces whose normal turns by more than 90 degrees against the reference
 };
 
 // What the metrics compare against, computed once per character from its rest mesh.
