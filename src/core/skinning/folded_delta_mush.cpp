@@ -28,6 +28,7 @@ void parallelBlocks(const SkinOptions& options, std::size_t blocks, const std::f
 struct FrameArgs {
     // blend
     const std::uint32_t* blendRow;
+    const std::int32_t* blendVertex;  // the welded vertex of each lane (padding: a spare slot)
     const std::int32_t* blendJoint;
     const float *ux, *uy, *uz, *uw;
     const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
@@ -63,8 +64,10 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
         }
     }
     const std::size_t o = b * kLanes;
-#pragma omp simd
-    for (int l = 0; l < kLanes; ++l) a.sx[o + l] = x[l], a.sy[o + l] = y[l], a.sz[o + l] = z[l];
+    for (int l = 0; l < kLanes; ++l) {
+        const int w = a.blendVertex[o + l];
+        a.sx[w] = x[l], a.sy[w] = y[l], a.sz[w] = z[l];
+    }
 }
 
 __attribute__((always_inline)) inline void faceBlock(const FrameArgs& a, std::size_t b) {
@@ -164,12 +167,14 @@ __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs
 }
 
 // Compiled for AVX-512, for AVX2 + FMA and for the x86-64 baseline; the best the CPU (and
-// SkinOptions::simd) allows is used.
+// SkinOptions::simd) allows is used. The tuning named with each asks GCC for hardware
+// gathers (its generic tuning emulates them lane by lane, which made these loops scalar);
+// tuning changes only instruction choice and scheduling, never which CPUs can run the code.
 using StageFn = void (*)(Stage, const FrameArgs&, std::size_t, std::size_t);
-__attribute__((target("arch=x86-64-v4"))) void runStageAvx512(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
+__attribute__((target("arch=x86-64-v4,tune=icelake-server"))) void runStageAvx512(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
     runStage(s, a, b0, b1);
 }
-__attribute__((target("arch=x86-64-v3"))) void runStageAvx2(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
+__attribute__((target("arch=x86-64-v3,tune=skylake"))) void runStageAvx2(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
     runStage(s, a, b0, b1);
 }
 void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage(s, a, b0, b1); }
@@ -296,22 +301,32 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         }
         row = std::move(kept);
     }
+    // Blocks of vertices with as many entries, so that a block pads little: the vertices in
+    // order of their entry count, each lane writing its own vertex's result.
+    std::vector<std::int32_t> order(wn);
+    for (std::size_t w = 0; w < wn; ++w) order[w] = static_cast<std::int32_t>(w);
+    std::stable_sort(order.begin(), order.end(), [&](std::int32_t p, std::int32_t q) { return rows[p].size() > rows[q].size(); });
     const std::size_t weldedBlocks = blocksOf(wn);
+    smoothedSize_ = blocksOf(wn + 1) * kLanes;  // room for the spare slot that padding lanes write
+    blendVertex_.assign(weldedBlocks * kLanes, static_cast<std::int32_t>(wn));
     blendRow_.assign(1, 0);
     for (std::size_t b = 0; b < weldedBlocks; ++b) {
+        const std::size_t l0 = b * kLanes, l1 = std::min(wn, (b + 1) * kLanes);
         std::size_t widest = 0;
-        for (std::size_t w = b * kLanes; w < std::min(wn, (b + 1) * kLanes); ++w) widest = std::max(widest, rows[w].size());
+        for (std::size_t i = l0; i < l1; ++i) widest = std::max(widest, rows[order[i]].size());
         const std::size_t first = blendRow_.back();
         blendRow_.push_back(static_cast<std::uint32_t>(first + widest));
         for (auto* v : {&ux_, &uy_, &uz_, &uw_}) v->resize((first + widest) * kLanes, 0.0f);
         blendJoint_.resize((first + widest) * kLanes, 0);
-        for (std::size_t w = b * kLanes; w < std::min(wn, (b + 1) * kLanes); ++w)
-            for (std::size_t r = 0; r < rows[w].size(); ++r) {
-                const std::size_t o = (first + r) * kLanes + (w - b * kLanes);
-                const Kept& e = rows[w][r];
+        for (std::size_t i = l0; i < l1; ++i) {
+            blendVertex_[i] = order[i];
+            for (std::size_t r = 0; r < rows[order[i]].size(); ++r) {
+                const std::size_t o = (first + r) * kLanes + (i - l0);
+                const Kept& e = rows[order[i]][r];
                 blendJoint_[o] = e.joint;
                 ux_[o] = float(e.x), uy_[o] = float(e.y), uz_[o] = float(e.z), uw_[o] = float(e.w);
             }
+        }
     }
 
     // Triangles, padded with (0, 0, 0) to whole blocks and one more.
@@ -327,15 +342,16 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
     // the rest pose gives the rest mesh back to float rounding of the rest positions, not
     // of ten smoothing passes; its frames and each vertex's delta and normal in them.
-    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(3 * weldedBlocks * kLanes);
+    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(3 * smoothedSize_);
     for (int e : {0, 4, 8}) std::fill_n(identity.begin() + e * std::size_t(jointCount_), jointCount_, 1.0f);
     FrameArgs blend{};
     blend.blendRow = blendRow_.data();
+    blend.blendVertex = blendVertex_.data();
     blend.blendJoint = blendJoint_.data();
     blend.ux = ux_.data(), blend.uy = uy_.data(), blend.uz = uz_.data(), blend.uw = uw_.data();
     blend.table = identity.data();
     blend.joints = jointCount_;
-    blend.sx = smoothedRest.data(), blend.sy = blend.sx + weldedBlocks * kLanes, blend.sz = blend.sy + weldedBlocks * kLanes;
+    blend.sx = smoothedRest.data(), blend.sy = blend.sx + smoothedSize_, blend.sz = blend.sy + smoothedSize_;
     runStageBaseline(Stage::Blend, blend, 0, weldedBlocks);
     std::vector<float> p(4 * wn, 0.0f);
     for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.sx[w], p[4 * w + 1] = blend.sy[w], p[4 * w + 2] = blend.sz[w];
@@ -409,12 +425,13 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
             for (int r = 0; r < 3; ++r) table[(3 * c + r) * std::size_t(J) + j] = l(r, c);
         for (int r = 0; r < 3; ++r) table[(9 + r) * std::size_t(J) + j] = t(r);
     }
-    const std::size_t weldedPadded = blocksOf(weldedCount_) * kLanes, trianglesPadded = ta_.size();
+    const std::size_t weldedPadded = smoothedSize_, trianglesPadded = ta_.size();
     smoothed.resize(3 * weldedPadded);
     faces.resize(3 * trianglesPadded);
 
     FrameArgs a{};
     a.blendRow = blendRow_.data();
+    a.blendVertex = blendVertex_.data();
     a.blendJoint = blendJoint_.data();
     a.ux = ux_.data(), a.uy = uy_.data(), a.uz = uz_.data(), a.uw = uw_.data();
     a.table = table.data();

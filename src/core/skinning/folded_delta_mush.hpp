@@ -59,9 +59,12 @@ private:
     std::shared_ptr<const DeltaMush> mush_;
     int jointCount_ = 0;
     std::size_t weldedCount_ = 0, triangleCount_ = 0;
-    // The blend, welded vertices in blocks of 16 lanes: block b's entries are rows
-    // [blendRow_[b], blendRow_[b + 1]), lane l of row r at r * 16 + l; padding has weight 0.
+    // The blend, welded vertices in blocks of 16 lanes (blendVertex_: lane -> welded vertex,
+    // in order of entry count): block b's entries are rows [blendRow_[b], blendRow_[b + 1]),
+    // lane l of row r at r * 16 + l; padding has weight 0.
     std::vector<std::uint32_t> blendRow_;
+    std::vector<std::int32_t> blendVertex_;
+    std::size_t smoothedSize_ = 0;  // entries of each smoothed coordinate array (welded vertices, a spare, padding)
     std::vector<std::int32_t> blendJoint_;
     std::vector<float> ux_, uy_, uz_, uw_;
     // Triangles in welded vertices, padded to whole blocks (and one block more) with
