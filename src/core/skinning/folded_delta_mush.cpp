@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <immintrin.h>
 #include <stdexcept>
 #include <string>
 
@@ -178,6 +179,37 @@ __attribute__((target("arch=x86-64-v3,tune=skylake"))) void runStageAvx2(Stage s
     runStage(s, a, b0, b1);
 }
 void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage(s, a, b0, b1); }
+
+// The blend on AVX-512 when the joints fit one 32-entry table row: each of the 12 rows
+// lives in two registers for the whole call, and a lane's entry is a register permute by
+// its joint index instead of a gather from memory (the LBS kernel's trick; its own code is
+// not shared with this file). table32: row e's joint j at e * 32 + j.
+__attribute__((target("arch=x86-64-v4"))) void blendPermute32(const FrameArgs& a, const float* table32, std::size_t b0,
+                                                              std::size_t b1) {
+    __m512 lo[12], hi[12];
+    for (int e = 0; e < 12; ++e) lo[e] = _mm512_loadu_ps(table32 + 32 * e), hi[e] = _mm512_loadu_ps(table32 + 32 * e + 16);
+    for (std::size_t b = b0; b < b1; ++b) {
+        __m512 x = _mm512_setzero_ps(), y = _mm512_setzero_ps(), z = _mm512_setzero_ps();
+        for (std::uint32_t r = a.blendRow[b]; r < a.blendRow[b + 1]; ++r) {
+            const std::size_t o = std::size_t(r) * kLanes;
+            const __m512i j = _mm512_loadu_si512(a.blendJoint + o);
+            const __m512 px = _mm512_loadu_ps(a.ux + o), py = _mm512_loadu_ps(a.uy + o), pz = _mm512_loadu_ps(a.uz + o),
+                         pw = _mm512_loadu_ps(a.uw + o);
+            __m512 m[12];  // (a lambda would not inherit this function's target)
+            for (int e = 0; e < 12; ++e) m[e] = _mm512_permutex2var_ps(lo[e], j, hi[e]);
+            x = _mm512_fmadd_ps(m[0], px, _mm512_fmadd_ps(m[3], py, _mm512_fmadd_ps(m[6], pz, _mm512_fmadd_ps(m[9], pw, x))));
+            y = _mm512_fmadd_ps(m[1], px, _mm512_fmadd_ps(m[4], py, _mm512_fmadd_ps(m[7], pz, _mm512_fmadd_ps(m[10], pw, y))));
+            z = _mm512_fmadd_ps(m[2], px, _mm512_fmadd_ps(m[5], py, _mm512_fmadd_ps(m[8], pz, _mm512_fmadd_ps(m[11], pw, z))));
+        }
+        alignas(64) float xs[kLanes], ys[kLanes], zs[kLanes];
+        _mm512_store_ps(xs, x), _mm512_store_ps(ys, y), _mm512_store_ps(zs, z);
+        const std::size_t o = b * kLanes;
+        for (int l = 0; l < kLanes; ++l) {
+            const int w = a.blendVertex[o + l];
+            a.sx[w] = xs[l], a.sy[w] = ys[l], a.sz[w] = zs[l];
+        }
+    }
+}
 
 StageFn stageFor(SimdLevel level) {
     if (level == SimdLevel::Best || !simdLevelSupported(level)) level = bestSimdLevel();
@@ -464,7 +496,16 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
 
     static_assert(sizeof(Vec3) == 3 * sizeof(float), "outputs are written as packed x y z");
     const StageFn run = stageFor(options.simd);
-    parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
+    if (run == runStageAvx512 && J <= 32) {
+        thread_local std::vector<float> table32Buffer;
+        std::vector<float>& table32 = table32Buffer;
+        table32.assign(12 * 32, 0.0f);
+        for (int e = 0; e < 12; ++e) std::copy_n(table.begin() + e * std::size_t(J), J, table32.begin() + 32 * e);
+        parallelBlocks(options, blocksOf(weldedCount_),
+                       [&](std::size_t b0, std::size_t b1) { blendPermute32(a, table32.data(), b0, b1); });
+    } else {
+        parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
+    }
     parallelBlocks(options, trianglesPadded / kLanes, [&](std::size_t b0, std::size_t b1) { run(Stage::Faces, a, b0, b1); });
     parallelBlocks(options, blocksOf(n), [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); });
 }
