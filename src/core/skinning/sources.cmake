@@ -28,5 +28,6 @@ target_sources(marionette_core PRIVATE
 # pragma), and -fno-trapping-math the clamp (nothing here relies on floating-point traps).
 set_source_files_properties(skinning/cor_centers.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")
 # The folded delta mush's per-frame loops are written lane by lane for OpenMP's simd pragma
-# (-fopenmp-simd honors the pragma, no runtime), with its own per-instruction-set copies.
-set_source_files_properties(skinning/folded_delta_mush.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math")
+# (-fopenmp-simd honors the pragma, no runtime), with its own per-instruction-set copies;
+# -fno-math-errno lets sqrt be one instruction (nothing here reads errno).
+set_source_files_properties(skinning/folded_delta_mush.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd;-fno-trapping-math;-fno-math-errno")
