@@ -117,7 +117,7 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     for (int l = 0; l < kLanes; ++l) {
         const float len2 = nx[l] * nx[l] + ny[l] * ny[l] + nz[l] * nz[l];
         const bool okNormal = len2 > 0.0f && len2 <= 3.0e38f;  // false for NaN too
-        const float invN = 1.0f / std::sqrt(okNormal ? len2 : 1.0f);
+        const float invN = 1.0f / __builtin_sqrtf(okNormal ? len2 : 1.0f);
         const float n0 = nx[l] * invN, n1 = ny[l] * invN, n2 = nz[l] * invN;
         const int w = a.vertexWelded[o + l], f = a.firstNeighbor[o + l];
         const float e0 = a.sx[f] - a.sx[w], e1 = a.sy[f] - a.sy[w], e2 = a.sz[f] - a.sz[w];
@@ -125,7 +125,7 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         float t0 = e0 - dn * n0, t1 = e1 - dn * n1, t2 = e2 - dn * n2;
         const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0 * e0 + e1 * e1 + e2 * e2;
         const bool okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
-        const float invT = 1.0f / std::sqrt(okTangent ? tt : 1.0f);
+        const float invT = 1.0f / __builtin_sqrtf(okTangent ? tt : 1.0f);
         t0 *= invT, t1 *= invT, t2 *= invT;
         const float b0 = n1 * t2 - n2 * t1, b1 = n2 * t0 - n0 * t2, b2 = n0 * t1 - n1 * t0;
         const float d0 = a.dx[o + l], d1 = a.dy[o + l], d2 = a.dz[o + l];
