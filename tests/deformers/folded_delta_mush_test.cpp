@@ -65,7 +65,7 @@ TEST(FoldedDeltaMush, MatchesTheReferenceOnTheCourseModels) {
     for (int model = 1; model <= 4; ++model) {
         const CharacterPtr c = loadCourseModel(model);
         const Gap gap = compare(*c, bentTransforms(*c), {});
-        // Measured: at most 7e-6 of the diagonal and 1e-3 radians (0.06 degrees).
+        // Measured: at most 7e-6 of the diagonal and 1.1e-3 radians (0.06 degrees).
         EXPECT_LE(gap.position, 1.5e-5) << "Model" << model;
         EXPECT_LE(gap.normal, 2e-3) << "Model" << model;
     }

@@ -23,7 +23,7 @@
 // the rest mesh back because the deltas are taken against the smoothed rest mesh as this
 // blend computes it. At the default 1e-5, Model1 keeps 6.1 entries a welded vertex of the
 // 8.0 that ten passes spread, and on the four course models, bent, positions stay within
-// 7e-6 of the bounding box's diagonal of the reference and normals within 1e-3 radians
+// 7e-6 of the bounding box's diagonal of the reference and normals within 1.1e-3 radians
 // (tests/deformers/folded_delta_mush_test.cpp; docs/deformers.md).
 #pragma once
 
