@@ -11,6 +11,7 @@
 #include "app/document/pose_commands.hpp"
 #include "app/tools/rotate_gizmo.hpp"
 #include "app/tools/tool.hpp"
+#include "core/anim/clip.hpp"
 #include "core/builtin/builtin_characters.hpp"
 
 namespace marionette::app {
@@ -229,6 +230,46 @@ TEST_F(PoseToolTest, AnIkDragMovesTheJointAndItsChainAsOneEdit) {
     // The elbow bent within its limits: forward only.
     EXPECT_LE(angles("l_elbow").y(), 1e-3f);
     doc_.undo();
+    EXPECT_TRUE(isRestPose(skeleton(), doc_.instance(0).pose()));
+}
+
+TEST_F(PoseToolTest, WithAutoKeyAnIkDragKeysItsChainAndOneUndoTakesBothBack) {
+    // The timeline's auto-key: the drag's edit goes through Document::perform, which keys
+    // every joint the drag turned at the current time, in the same undoable edit.
+    doc_.autoKey = true;
+    doc_.setTime(0.5f);
+    showSkeleton();
+    toolKey("i");
+    const Vec2 at = screen("l_wrist");
+    drag(at, at + Vec2(-80, 90));
+    const Pose posed = doc_.instance(0).pose();
+    ASSERT_FALSE(isRestPose(skeleton(), posed));
+    ASSERT_EQ(doc_.history().undoCount(), 1u) << "the pose and its keys are one edit";
+    EXPECT_EQ(doc_.history().undoLabel(), "IK drag l_wrist (auto-key)");
+    ASSERT_TRUE(doc_.instance(0).animation.clip) << "no keys were set";
+    const Clip& clip = *doc_.instance(0).animation.clip;
+    // Every joint the drag turned (the wrist's chain) has a key at 0.5 holding its new rotation.
+    int turned = 0;
+    for (int j = 0; j < skeleton().size(); ++j) {
+        if (posed[j].rotation.angularDistance(skeleton().joint(j).rest.rotation) < 1e-6f) continue;
+        ++turned;
+        const JointTrack* track = nullptr;
+        for (const JointTrack& t : clip.tracks)
+            if (t.joint == j) track = &t;
+        ASSERT_TRUE(track) << skeleton().joint(j).name << " turned but has no track";
+        ASSERT_EQ(track->rotation.times, std::vector<float>{0.5f}) << skeleton().joint(j).name;
+        EXPECT_LT(track->rotation.values[0].angularDistance(posed[j].rotation), 1e-5f) << skeleton().joint(j).name;
+    }
+    EXPECT_GE(turned, 2) << "the elbow and the shoulder at least";
+    for (const char* name : {"l_elbow", "l_shoulder"})
+        EXPECT_GT(posed[joint(name)].rotation.angularDistance(skeleton().joint(joint(name)).rest.rotation), 1e-3f) << name;
+    // The keys hold the pose: away and back on the timeline, the arm is where the drag left it.
+    doc_.setTime(2.0f);
+    doc_.setTime(0.5f);
+    EXPECT_LT(doc_.instance(0).pose()[joint("l_elbow")].rotation.angularDistance(posed[joint("l_elbow")].rotation), 1e-5f);
+    // Ctrl+Z: the pose and the keys go together.
+    doc_.undo();
+    EXPECT_FALSE(doc_.instance(0).animation.clip) << "the keys are still there";
     EXPECT_TRUE(isRestPose(skeleton(), doc_.instance(0).pose()));
 }
 
