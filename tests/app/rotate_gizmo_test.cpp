@@ -147,5 +147,22 @@ TEST(LimitArc, RunsFromTheLowBoundToTheHighOneAboutTheAxisThroughWhereTheJointIs
     }
 }
 
+TEST(SwingConeRim, LiesOnTheSphereAtTheConesAngleFromTheBoneAllRound) {
+    const Vec3 c(1, 2, 3), axis = Vec3(1, 1, 0).normalized();
+    const float half = 50 * kPi / 180;
+    const std::vector<Vec3> rim = swingConeRim(c, 2.0f, axis, half, 64);
+    ASSERT_EQ(rim.size(), 64u);
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : rim) {
+        EXPECT_NEAR((p - c).norm(), 2.0f, 1e-5f) << "on the sphere about the joint";
+        EXPECT_NEAR(std::acos((p - c).normalized().dot(axis)), half, 1e-4f) << "at the cone's angle from the bone";
+        mean += p / 64.0f;
+    }
+    // All round the bone: the rim's center lies on the axis.
+    EXPECT_LT((mean - (c + 2.0f * std::cos(half) * axis)).norm(), 1e-5f);
+    // Neighbouring points are one 64th of the circle apart.
+    EXPECT_NEAR((rim[1] - rim[0]).norm(), 2 * 2.0f * std::sin(half) * std::sin(kPi / 64), 1e-5f);
+}
+
 }  // namespace
 }  // namespace marionette::app

@@ -64,6 +64,9 @@ constexpr unsigned kAxisColors[3] = {IM_COL32(235, 70, 70, 255), IM_COL32(90, 21
 constexpr unsigned kActive = IM_COL32(255, 255, 255, 255);
 constexpr unsigned kTrackball = IM_COL32(220, 220, 220, 110);
 constexpr unsigned kLimitColors[3] = {IM_COL32(235, 70, 70, 120), IM_COL32(90, 210, 90, 120), IM_COL32(80, 140, 255, 120)};
+// Cone and twist limits: the rim of the cone (amber) and the twist arc (violet).
+constexpr unsigned kConeColor = IM_COL32(255, 190, 60, 140), kConeDot = IM_COL32(255, 190, 60, 255);
+constexpr unsigned kTwistColor = IM_COL32(200, 110, 255, 140), kTwistDot = IM_COL32(200, 110, 255, 255);
 
 Quat rotationOf(const Mat3& m) {
     Mat3 r = m;
@@ -682,6 +685,10 @@ private:
         if (!joint) return;
         const Instance& instance = doc.instance(joint->instance);
         const JointLimits* limits = limitsFor(instance.character());
+        if (limits && (*limits)[joint->joint].kind == JointLimit::Kind::SwingTwist) {
+            drawConeAndTwist(doc, overlay, *joint, *limits);
+            return;
+        }
         ik::Vec3d lo, hi;
         if (!limits || !limits->eulerRange(joint->joint, lo, hi)) return;
         const Quat local = instance.pose()[joint->joint].rotation;
@@ -702,6 +709,37 @@ private:
                                           float(lo[a]), float(hi[a]));
             overlay.polyline(arc.points, kLimitColors[a], false, 5.0f);
             overlay.dot(arc.now, 4.0f, kAxisColors[a]);
+        }
+    }
+
+    // A swing cone and twist range on the gizmo, in the Euler arcs' style: the cone's rim on
+    // the sphere just outside the rings, about the bone's rest direction (where the bone may
+    // point), a dot where it points now; and the twist range as an arc about the bone, with
+    // a dot at the twist it has now.
+    void drawConeAndTwist(const Document& doc, const Overlay& overlay, const JointRef& joint, const JointLimits& limits) {
+        const Instance& instance = doc.instance(joint.instance);
+        const JointLimit& limit = limits[joint.joint];
+        const Quat local = instance.pose()[joint.joint].rotation;
+        const Affine frame = placedFrame(doc, joint);
+        const Mat3 turned = frame.rotation();
+        const Mat3 rest = turned * local.toRotationMatrix().transpose() * limits.restRotation(joint.joint).cast<float>().toRotationMatrix();
+        const Vec3 axis = limits.twistAxis(joint.joint);
+        const Vec3 restBone = (rest * axis).normalized(), bone = (turned * axis).normalized();
+        const RotateGizmo g = RotateGizmo::at(overlay.pane(), frame, frame_);
+        constexpr float kDegree = 3.14159265358979f / 180.0f;
+        if (limit.swingDegrees < 180.0f) {
+            overlay.polyline(swingConeRim(g.center, 1.12f * g.radius, restBone, limit.swingDegrees * kDegree), kConeColor, true, 5.0f);
+            overlay.line(g.center, g.center + 1.12f * g.radius * restBone, kConeColor, 1.5f);
+            overlay.dot(g.center + 1.12f * g.radius * bone, 4.0f, kConeDot);
+        }
+        if (limit.twistMaxDegrees - limit.twistMinDegrees < 360.0f) {
+            // A direction across the bone that turns with the twist alone.
+            const Vec3 across = (turned * ik::anyPerpendicular(axis.cast<double>()).cast<float>()).normalized();
+            const float now = float(limits.twistRadians(joint.joint, ik::Quatd(local.cast<double>())));
+            const LimitArc arc = limitArc(g.center + 0.35f * g.radius * bone, 0.8f * g.radius, bone, across, now,
+                                          limit.twistMinDegrees * kDegree, limit.twistMaxDegrees * kDegree);
+            overlay.polyline(arc.points, kTwistColor, false, 5.0f);
+            overlay.dot(arc.now, 4.0f, kTwistDot);
         }
     }
 

@@ -174,4 +174,19 @@ LimitArc limitArc(const Vec3& center, float radius, const Vec3& axis, const Vec3
     return arc;
 }
 
+std::vector<Vec3> swingConeRim(const Vec3& center, float radius, const Vec3& axis, float halfAngle, int samples) {
+    // Two directions across the axis; the rim is the circle at the cone's angle from it.
+    const Vec3 helper = std::abs(axis.x()) < 0.9f ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 u = axis.cross(helper).normalized(), w = axis.cross(u);
+    const Vec3 along = radius * std::cos(halfAngle) * axis;
+    const float across = radius * std::sin(halfAngle);
+    std::vector<Vec3> rim;
+    rim.reserve(samples);
+    for (int k = 0; k < samples; ++k) {
+        const float phi = 2.0f * kPi * float(k) / float(samples);
+        rim.push_back(center + along + across * (std::cos(phi) * u + std::sin(phi) * w));
+    }
+    return rim;
+}
+
 }  // namespace marionette::app

@@ -97,4 +97,9 @@ struct LimitArc {
 LimitArc limitArc(const Vec3& center, float radius, const Vec3& axis, const Vec3& reference, float now, float lo,
                   float hi, int samples = 48);
 
+// A swing cone drawn on its gizmo: the rim where the cone of half angle `halfAngle` (radians)
+// about the rest bone direction `axis` (world, unit) meets the sphere of `radius` about the
+// joint, a closed loop of `samples` points. The bone may point anywhere inside it.
+std::vector<Vec3> swingConeRim(const Vec3& center, float radius, const Vec3& axis, float halfAngle, int samples = 64);
+
 }  // namespace marionette::app

@@ -207,4 +207,12 @@ double JointLimits::excessDegrees(int joint, const Quat& localRotation) const {
     return std::max(std::max(0.0, swingAngle - l.swingDegrees), outside(t, l.twistMinDegrees, l.twistMaxDegrees));
 }
 
+double JointLimits::twistRadians(int joint, const Quatd& localRotation) const {
+    const Quatd relative = (rest_[joint].conjugate() * localRotation).normalized();
+    Quatd swing;
+    double twist = 0;
+    splitSwingTwist(relative, twistAxis_[joint].cast<double>(), swing, twist);
+    return twist;
+}
+
 }  // namespace marionette

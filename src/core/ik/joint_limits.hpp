@@ -61,6 +61,9 @@ public:
     bool eulerRange(int joint, ik::Vec3d& lo, ik::Vec3d& hi) const;
     ik::Vec3d nearestEuler(int joint, const ik::Quatd& localRotation) const;
     const ik::Quatd& restRotation(int joint) const { return rest_[joint]; }
+    // For a swing-twist limit: the twist of a local rotation about the bone (twistAxis), in
+    // radians, as clamp() measures it against the twist range. What the viewer's arc shows.
+    double twistRadians(int joint, const ik::Quatd& localRotation) const;
 
     friend bool operator==(const JointLimits& a, const JointLimits& b) { return a.limits_ == b.limits_; }
 
