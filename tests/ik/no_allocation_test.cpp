@@ -3,6 +3,8 @@
 // replacing the global operator new for this test binary alone.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -71,6 +73,38 @@ TEST(IkAllocations, NoSolverAllocatesOnceWarm) {
                 EXPECT_EQ(allocations.load(), 0) << info.id << (withLimits ? " with limits" : "") << ", solve " << k;
                 EXPECT_GT(r.iterations, 0) << info.id;
             }
+        }
+    }
+}
+
+TEST(IkAllocations, NorNearFullExtension) {
+    // CCD and FABRIK open the chain's bends there (chain_unbend.hpp), which the warm-up with
+    // an easy target does not: that scratch space must be ready too.
+    std::mt19937 rng(5);
+    const Skeleton s = iktest::randomChain(6, rng);
+    float reach = 0;
+    for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+    for (const char* id : {"ccd", "fabrik"}) {
+        IkProblem problem;
+        problem.settings.chainLength = 5;
+        problem.settings.tolerance = 1e-4f * reach;
+        problem.goals.push_back({});
+        problem.goals[0].effector = 5;
+        const std::unique_ptr<IkSolver> solver = findIkSolver(id)->make();
+        Pose pose = Pose::rest(s);
+        AffineList world = iktest::worldOf(s, pose);
+        problem.goals[0].target = iktest::worldOf(s, iktest::turned(pose, {0, 1, 2, 3, 4}, rng, 0.3f))[5].translation();
+        solver->solve(s, problem, pose, world);
+        for (int k = 0; k < 5; ++k) {
+            pose = Pose::rest(s);
+            world = iktest::worldOf(s, pose);
+            problem.goals[0].target = 0.985f * reach * iktest::randomTurn(rng, 3.14f).toRotationMatrix().col(0);
+            allocations = 0;
+            counting = true;
+            const IkReport& r = solver->solve(s, problem, pose, world);
+            counting = false;
+            EXPECT_EQ(allocations.load(), 0) << id << ", solve " << k;
+            EXPECT_TRUE(r.reached()) << id;
         }
     }
 }

@@ -151,6 +151,38 @@ void expectStraightTowards(const Skeleton& s, const Pose& pose, const std::vecto
     }
 }
 
+TEST(IkSolvers, CcdAndFabrikReachTargetsNearFullExtensionInAFewSweeps) {
+    // Where aiming alone crawls (hundreds of sweeps on average before the chain_unbend step):
+    // targets at 97 % to 99.5 % of a 5-joint chain's reach, in every direction, from a bent start.
+    std::mt19937 rng(11);
+    for (int trial = 0; trial < 4; ++trial) {
+        const Skeleton s = randomChain(6, rng);
+        float reach = 0;
+        for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+        const Pose start = turned(Pose::rest(s), {0, 1, 2, 3, 4}, rng, 0.8f);
+        std::uniform_real_distribution<float> fraction(0.97f, 0.995f);
+        for (const char* id : {"ccd", "fabrik"}) {
+            long sweeps = 0;
+            const int targets = 24;
+            std::mt19937 pick(trial);
+            for (int k = 0; k < targets; ++k) {
+                IkProblem problem;
+                problem.settings.chainLength = 5;
+                problem.settings.tolerance = 1e-4f * reach;
+                problem.goals.push_back({});
+                problem.goals[0].effector = 5;
+                problem.goals[0].target = fraction(pick) * reach * randomTurn(pick, 3.14f).toRotationMatrix().col(0);
+                Pose pose = start;
+                const IkReport r = solveWith(*findIkSolver(id), s, problem, pose);
+                EXPECT_TRUE(r.reached()) << id << " trial " << trial << " target " << k << ": " << r.goals[0].distance;
+                EXPECT_LE(r.iterations, 40) << id << " trial " << trial << " target " << k;
+                sweeps += r.iterations;
+            }
+            EXPECT_LE(double(sweeps) / targets, 8.0) << id << " trial " << trial << ": sweeps on average";
+        }
+    }
+}
+
 TEST(IkSolvers, UnreachableTargetsGetAStraightChainTowardsThem) {
     std::mt19937 rng(3);
     for (int trial = 0; trial < 6; ++trial) {

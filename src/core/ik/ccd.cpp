@@ -3,11 +3,15 @@
 // through its limits; sweeps repeat until the effector is within the tolerance, or a sweep
 // no longer brings it closer (out of reach, or held by the limits). Only the effector's
 // position is tracked during a sweep (the joints above the one turning have not moved), so
-// a sweep costs one pass over the chain. Near full extension CCD converges slowly (each
-// joint only aims; none is asked to unfold the chain), hence the generous default of sweeps.
+// a sweep costs one pass over the chain. Near full extension aiming alone crawls (each joint
+// only aims; none is asked to unfold the chain: hundreds of sweeps): when a sweep gains less
+// than half of what was left and the effector is nearer the top than the target is, the
+// bends are opened to the target's distance (chain_unbend.hpp) and the top aims, which
+// without limits reaches the target exactly.
 #include <cmath>
 
 #include "core/ik/chain_solver.hpp"
+#include "core/ik/chain_unbend.hpp"
 #include "core/ik/joint_limits.hpp"
 
 namespace marionette::ik {
@@ -21,6 +25,7 @@ public:
 protected:
     ChainResult solveChain(ChainPose& chain, const ChainGoal& goal) override {
         const int n = chain.size();
+        unbender_.reserve(n);
         double distance = (chain.effector() - goal.target).norm();
         const double stall = 1e-12 * chain.reach();
         int sweeps = 0;
@@ -39,9 +44,19 @@ protected:
             const double before = distance;
             distance = (chain.effector() - goal.target).norm();
             if (std::abs(before - distance) <= stall) break;
+            if (goal.mayUnbend && distance > goal.tolerance && distance > 0.5 * before) {
+                const double wanted = (goal.target - chain.position(0)).norm();
+                if ((chain.effector() - chain.position(0)).norm() < wanted - goal.tolerance) {
+                    unbender_.open(chain, wanted, goal.limits);
+                    distance = aimTop(chain, goal.target, goal.limits);
+                }
+            }
         }
         return {distance, sweeps};
     }
+
+private:
+    ChainUnbender unbender_;
 };
 
 }  // namespace

@@ -38,6 +38,9 @@ const IkReport& ChainSolver::solve(const Skeleton& skeleton, const IkProblem& pr
             const IkGoal& in = problem.goals[g];
             const std::vector<int>& chain = chains_[g];
             goal.target = toDouble(in.target);
+            goal.mayUnbend = true;
+            for (std::size_t h = 0; h < goals && !chain.empty(); ++h)
+                if (h != g && ranges_.contains(chain.front(), problem.goals[h].effector)) goal.mayUnbend = false;
             goal.pole.reset();
             if (in.pole) goal.pole = toDouble(*in.pole);
             const auto start = std::chrono::steady_clock::now();

@@ -21,6 +21,9 @@ struct ChainGoal {
     int iterations = 1;
     double softness = 0;
     const JointLimits* limits = nullptr;
+    // The chain may open its bends in one go (chain_unbend.hpp): it carries no other goal's
+    // effector, so the large turns that makes move nothing another chain has reached.
+    bool mayUnbend = true;
 };
 
 struct ChainResult {

@@ -8,6 +8,7 @@ target_sources(marionette_core PRIVATE
   ik/chain_solver.cpp
   ik/ik_solvers.cpp
   ik/two_bone.cpp
+  ik/chain_unbend.cpp
   ik/ccd.cpp
   ik/fabrik.cpp
   ik/dls.cpp
