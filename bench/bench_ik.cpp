@@ -74,8 +74,11 @@ std::vector<std::vector<Vec3>> reachableTargets(const Skeleton& s, const std::ve
     return out;
 }
 
+// fromStart: each solve from the same starting pose (its pose and world copied back before
+// it, which the timing includes); else each from the last one's result, as the viewer's drag
+// solves (what an analytic solver's cost alone is measured with).
 void solveAll(benchmark::State& state, const Skeleton& s, IkProblem problem, const IkSolverInfo& info,
-              const std::vector<std::vector<Vec3>>& targets) {
+              const std::vector<std::vector<Vec3>>& targets, bool fromStart = true) {
     const std::unique_ptr<IkSolver> solver = info.make();
     const Pose start = Pose::rest(s);
     AffineList startWorld;
@@ -88,8 +91,10 @@ void solveAll(benchmark::State& state, const Skeleton& s, IkProblem problem, con
         const std::vector<Vec3>& t = targets[next];
         next = (next + 1) % targets.size();
         for (std::size_t g = 0; g < problem.goals.size(); ++g) problem.goals[g].target = t[g];
-        pose.local = start.local;  // copies into the same storage: no allocation
-        world = startWorld;
+        if (fromStart) {
+            pose.local = start.local;  // copies into the same storage: no allocation
+            world = startWorld;
+        }
         const IkReport& r = solver->solve(s, problem, pose, world);
         benchmark::DoNotOptimize(pose.local.data());
         ++solves;
@@ -137,15 +142,16 @@ void twoBoneKernel(benchmark::State& state) {
     state.counters["reached"] = double(reached) / double(solves);
 }
 
-// A solver of the table on the humanoid's arm (two-bone: its chain of 2).
-void twoBoneSolver(benchmark::State& state) {
+// A solver of the table on the humanoid's arm (two-bone: its chain of 2); each solve from
+// the last one's pose (fromStart false), or from the rest pose copied back each time.
+void twoBoneSolver(benchmark::State& state, bool fromStart) {
     const Skeleton& s = humanoid();
     IkProblem p;
     p.settings.chainLength = 2;
     p.settings.tolerance = 1e-4f * skeletonSize(s);
     p.goals.push_back({});
     p.goals[0].effector = s.find("l_wrist");
-    solveAll(state, s, p, *findIkSolver("two-bone"), reachableTargets(s, {s.find("l_shoulder"), s.find("l_elbow")}, {p.goals[0].effector}, 1));
+    solveAll(state, s, p, *findIkSolver("two-bone"), reachableTargets(s, {s.find("l_shoulder"), s.find("l_elbow")}, {p.goals[0].effector}, 1), fromStart);
 }
 
 // CCD, FABRIK, DLS on a random 5-joint chain, to 1e-4 of its length.
@@ -293,7 +299,8 @@ void pickEveryTriangle(benchmark::State& state, int model) {
 BENCHMARK_CAPTURE(fk, humanoid_22_joints, 0);
 BENCHMARK_CAPTURE(fk, course_18_joints, 1);
 BENCHMARK(twoBoneKernel)->Name("two_bone/kernel");
-BENCHMARK(twoBoneSolver)->Name("two_bone/solver");
+BENCHMARK_CAPTURE(twoBoneSolver, from_last, false)->Name("two_bone/solver");
+BENCHMARK_CAPTURE(twoBoneSolver, from_start, true)->Name("two_bone/solver_pose_reset_each_time");
 BENCHMARK_CAPTURE(fiveJointChain, ccd, "ccd")->Name("chain5/ccd");
 BENCHMARK_CAPTURE(fiveJointChain, fabrik, "fabrik")->Name("chain5/fabrik");
 BENCHMARK_CAPTURE(fiveJointChain, dls, "dls")->Name("chain5/dls");
