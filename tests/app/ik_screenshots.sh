@@ -56,3 +56,21 @@ keep gizmo ik-rotate-gizmo.png
 press Return
 xdotool mouseup 1
 quit_viewer
+
+# A swing cone and a twist range: the lamp's wrist (cone 120, twist -90 to 90), selected by a
+# click on its bone in the skeleton view, the camera tilted down a little so that the rim is
+# seen from above; the rim about the bone's rest direction, the twist arc about the bone, a dot
+# on each where the wrist is now (at rest: the cone's axis, no twist). Cropped to the gizmo.
+start_viewer lamp
+drag 1 1050 650 0 -40   # empty space: orbits
+press x
+wait_for '^state view both'
+read -r ex ey <<<"$(at wrist)"; read -r tx ty <<<"$(at shade_end)"
+xdotool mousemove $(((ex + tx) / 2)) $(((ey + ty) / 2)); sleep 0.2; xdotool click 1
+wait_for '^state selected wrist$' || { echo "selected: $(state selected)"; exit 1; }
+xdotool mousemove 1080 680; sleep 0.5
+shot cone
+convert "$tmp/cone.png" -crop 360x300+$((ex - 180))+$((ey - 150)) +repage "$OUT/ik-cone-twist-limits.png"
+echo "wrote $OUT/ik-cone-twist-limits.png"
+quit_viewer
+
