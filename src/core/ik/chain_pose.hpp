@@ -50,6 +50,15 @@ public:
     // joint k's frame (which setLocalRotation keeps current).
     void forward(int k = 0);
 
+    // Chain joint k's world transform now (what forward kinematics of the corrected pose
+    // gives it, to float rounding): the solver writes it back instead of recomputing it.
+    Affine world(int k) const {
+        Affine a = Affine::Identity();
+        a.linear() = linear_[k + 1].cast<float>();
+        a.translation() = position_[k].cast<float>();
+        return a;
+    }
+
     // One correction per chain joint: its local rotation now is its rotation at load() times it.
     void corrections(std::span<Quat> out) const;
 

@@ -9,6 +9,22 @@ namespace {
 constexpr int kRounds = 16;  // passes over the goals when there are several
 }
 
+void ChainSolver::updateWorld(const Skeleton& skeleton, const Pose& pose, AffineList& world, const std::vector<int>& chain) const {
+    // The chain's own joints come from the chain's forward kinematics, which has them already;
+    // what hangs from them (the effector, side branches) from the pose. The subtree is in
+    // depth-first order, so the chain's joints come up in the chain's order.
+    const std::vector<int>& order = skeleton.topologicalOrder();
+    std::size_t next = 0;
+    for (int k = ranges_.position(chain.front()); k < ranges_.end(chain.front()); ++k) {
+        const int j = order[k];
+        if (next < chain.size() && j == chain[next]) {
+            world[j] = chain_.world(static_cast<int>(next++));
+            continue;
+        }
+        world[j] = Affine(world[skeleton.joint(j).parent] * pose.localMatrix(j));
+    }
+}
+
 const IkReport& ChainSolver::solve(const Skeleton& skeleton, const IkProblem& problem, Pose& pose, AffineList& world) {
     const IkSettings& s = problem.settings;
     const std::size_t goals = problem.goals.size();
@@ -53,7 +69,7 @@ const IkReport& ChainSolver::solve(const Skeleton& skeleton, const IkProblem& pr
                 Quat& q = pose[chain[k]].rotation;
                 q = (q * corrections_[k]).normalized();
             }
-            ranges_.updateWorld(skeleton, pose, world, chain.front());
+            updateWorld(skeleton, pose, world, chain);
             report_.goals[g].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         ++report_.iterations;

@@ -42,6 +42,9 @@ protected:
     virtual ChainResult solveChain(ChainPose& chain, const ChainGoal& goal) = 0;
 
 private:
+    // Brings `world` up to date below the chain's top after its corrections were applied.
+    void updateWorld(const Skeleton& skeleton, const Pose& pose, AffineList& world, const std::vector<int>& chain) const;
+
     int defaultIterations_, chainLimit_;
     SkeletonRanges ranges_;
     std::vector<char> pinned_;
