@@ -27,8 +27,16 @@ void ChainPose::load(const Skeleton& skeleton, const Pose& pose, const AffineLis
     const int top = n > 0 ? joints_[0] : effector;
     const int parent = skeleton.joint(top).parent;
     if (parent >= 0) {
-        linear_[0] = world[parent].linear().cast<double>();
-        frame_[0] = rotationOf(linear_[0]);
+        // The frame the chain hangs from rarely moves between solves (a drag turns the arm,
+        // not the chest): its rotation is taken apart again only when its matrix changed.
+        const Mat3 linear = world[parent].linear();
+        if (parent != cachedParent_ || linear != cachedLinear_) {
+            cachedParent_ = parent;
+            cachedLinear_ = linear;
+            cachedFrame_ = rotationOf(linear.cast<double>());
+        }
+        linear_[0] = linear.cast<double>();
+        frame_[0] = cachedFrame_;
     } else {
         linear_[0] = Mat3d::Identity();
         frame_[0] = Quatd::Identity();

@@ -71,6 +71,10 @@ private:
     std::vector<Mat3d> linear_;
     std::vector<Vec3d> position_;
     Vec3d effectorTranslation_ = Vec3d::Zero();
+    // The last top's parent's world linear part and the rotation made of it.
+    int cachedParent_ = -1;
+    Mat3 cachedLinear_ = Mat3::Zero();
+    Quatd cachedFrame_ = Quatd::Identity();
 };
 
 }  // namespace ik
