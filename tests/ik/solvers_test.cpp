@@ -4,6 +4,7 @@
 // two-bone solve in its pole plane; continuous poses along a dragged target.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <random>
 
 #include "core/builtin/builtin_limits.hpp"
@@ -478,6 +479,40 @@ TEST(IkSolvers, ADraggedTargetChangesThePoseContinuously) {
             if (k > 0) worst = std::max(worst, largestTurn(before, pose));
         }
         EXPECT_LT(worst, 5.0f * step / arm) << info.id << ": a step of " << worst << " rad for a target step of " << step;
+    }
+}
+
+TEST(IkSolvers, ADragNearFullExtensionStaysContinuousForCcdAndFabrik) {
+    // Where CCD and FABRIK open the chain's bends in one go (chain_unbend.hpp): a target
+    // circling the top at 98 % of the reach, each frame from the last frame's pose. Opening
+    // the bends by what one frame's step needs must be a small turn, not a jump.
+    std::mt19937 rng(21);
+    std::srand(21);  // randomChain's rest rotations come from Eigen's UnitRandom (std::rand)
+    const Skeleton s = randomChain(6, rng);
+    float reach = 0;
+    for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+    for (const char* id : {"ccd", "fabrik"}) {
+        IkProblem problem;
+        problem.settings.chainLength = 5;
+        problem.settings.tolerance = 1e-4f * reach;
+        problem.goals.push_back({});
+        problem.goals[0].effector = 5;
+        Pose pose = Pose::rest(s);
+        const int steps = 400;
+        const float radius = 0.98f * reach, step = 2 * 3.14159265f * radius / steps;
+        float worst = 0;
+        for (int k = 0; k <= steps; ++k) {
+            const float angle = 2 * 3.14159265f * k / steps;
+            problem.goals[0].target = radius * Vec3(std::cos(angle), 0.3f * std::sin(angle), std::sin(angle)).normalized();
+            const Pose before = pose;
+            const IkReport r = solveWith(*findIkSolver(id), s, problem, pose);
+            EXPECT_TRUE(r.reached()) << id << " step " << k;
+            if (k > 0) worst = std::max(worst, largestTurn(before, pose));
+        }
+        // Near full extension a step of the target asks more of the bends than within reach
+        // (the chain is nearly singular): 10 times the step over the reach, where a flip is a
+        // turn of about pi.
+        EXPECT_LT(worst, 10.0f * step / reach) << id << ": a step of " << worst << " rad for a target step of " << step;
     }
 }
 
