@@ -21,6 +21,9 @@ struct ChainGoal {
     int iterations = 1;
     double softness = 0;
     const JointLimits* limits = nullptr;
+    // The chain may open its bends in one go (chain_unbend.hpp): it carries no other goal's
+    // effector, so the large turns that makes move nothing another chain has reached.
+    bool mayUnbend = true;
 };
 
 struct ChainResult {
@@ -39,6 +42,9 @@ protected:
     virtual ChainResult solveChain(ChainPose& chain, const ChainGoal& goal) = 0;
 
 private:
+    // Brings `world` up to date below the chain's top after its corrections were applied.
+    void updateWorld(const Skeleton& skeleton, const Pose& pose, AffineList& world, const std::vector<int>& chain) const;
+
     int defaultIterations_, chainLimit_;
     SkeletonRanges ranges_;
     std::vector<char> pinned_;
