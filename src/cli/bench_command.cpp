@@ -118,7 +118,7 @@ void runSkin(const SkinArgs& a) {
     });
     // The memory floor, in the same run: STREAM's triad on as many bytes as one call moves,
     // on the same threads; the floor is those bytes at that bandwidth.
-    const std::size_t bytes = packedSkin(*character)->bytesPerCall(normals);
+    const std::size_t bytes = packedSkin(*character)->bytesPerCall(normals, std::string(method.id) == "lbs");
     const TriadResult triad = measureTriad(bytes, pool, a.threads, a.minTime);
     const double floorSeconds = static_cast<double>(bytes) / triad.bytesPerSecond;
     const double ns = 1e9 / std::max(vertices, 1);

@@ -10,6 +10,7 @@
 #include "core/skinning/reference_skinning.hpp"
 #include "core/skinning/fast_skinning.hpp"
 #include "core/skinning/random_rig.hpp"
+#include "core/skinning/tube_rig.hpp"
 #include "core/skinning/scalar_skinning.hpp"
 #include "double_reference.hpp"
 #include "test_support.hpp"
@@ -124,6 +125,25 @@ TEST(KernelsMatchReference, RandomRigs) {
         expectMatches(pb, BlendKind::LinearBlend);
         expectMatches(pb, BlendKind::DualQuaternion);
     }
+}
+
+// A long chain: 300 joints, far past the permutes' 128, yet each block of neighbouring
+// vertices uses 2 to 4 of them, so LBS reads every block through its palette.
+TEST(KernelsMatchReference, LongChainThroughPalettes) {
+    TubeRigSpec spec;
+    spec.joints = 300;
+    spec.rings = 600;
+    spec.sides = 12;
+    spec.influences = 3;
+    spec.boneLength = 0.01f;  // 3 units long: float rounding of its positions stays far under 1e-5
+    spec.radius = 0.004f;
+    const CharacterPtr c = makeTubeRig(spec);
+    Problem pb{"chain J300", c->mesh.positions, {}, c->weights, randomRigidTransforms(300, 2.0f, 11)};
+    vertexNormals(c->mesh.positions, c->mesh.triangles, pb.normals);
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    EXPECT_EQ(packed.paletteBlockCount(), packed.blockCount());
+    expectMatches(pb, BlendKind::LinearBlend);
+    expectMatches(pb, BlendKind::DualQuaternion);
 }
 
 TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {

@@ -80,3 +80,35 @@ TEST(PackedSkin, RejectsMismatchedSizes) {
     EXPECT_THROW(PackedSkin(std::vector<Vec3>(3), {}, w), std::invalid_argument);
     EXPECT_THROW(PackedSkin(std::vector<Vec3>(4), std::vector<Vec3>(2), w), std::invalid_argument);
 }
+
+// The dense palette LBS reads instead of the rows: each block's distinct joints, and per
+// joint the 16 lanes' weights, which must give every vertex exactly its own weights.
+TEST(PackedSkin, PalettesHoldEachVertexsWeights) {
+    const int n = 37;
+    const SkinWeights w = rampWeights(n);  // 7 distinct joints a block, up to 5 rows: palettes
+    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w);
+    ASSERT_EQ(p.paletteRows().size(), static_cast<std::size_t>(p.blockCount() + 1));
+    EXPECT_EQ(p.paletteBlockCount(), p.blockCount());
+    for (int b = 0; b < p.blockCount(); ++b) {
+        const std::uint32_t e0 = p.paletteRows()[b], e1 = p.paletteRows()[b + 1];
+        for (std::uint32_t e = e0; e + 1 < e1; ++e) EXPECT_LT(p.paletteJoints()[e], p.paletteJoints()[e + 1]) << b;
+        for (int v = b * kBlock; v < std::min(n, (b + 1) * kBlock); ++v) {
+            float sum = 0.0f;
+            for (std::uint32_t e = e0; e < e1; ++e) {
+                const float weight = p.paletteWeights()[e * kBlock + v % kBlock];
+                EXPECT_EQ(weight, w.weight(v, static_cast<std::uint32_t>(p.paletteJoints()[e]))) << v;
+                sum += weight;
+            }
+            EXPECT_FLOAT_EQ(sum, w.rowSum(v)) << v;
+        }
+    }
+}
+
+TEST(PackedSkin, BlocksTouchingManyJointsKeepTheirRows) {
+    // One influence a vertex, a different joint for each: 16 distinct joints against 1 row.
+    SkinWeights w;
+    for (int v = 0; v < 32; ++v) w.addRow({{static_cast<std::uint32_t>(v), 1.0f}});
+    const PackedSkin p(std::vector<Vec3>(32, Vec3::Zero()), {}, w);
+    EXPECT_EQ(p.paletteBlockCount(), 0);
+    EXPECT_TRUE(p.paletteJoints().empty());
+}

@@ -109,6 +109,11 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.blockRow = packed.blockRows().data();
     a.joints = packed.joints().data();
     a.weights = packed.weights().data();
+    if (blend == BlendKind::LinearBlend && !packed.paletteJoints().empty()) {
+        a.paletteRow = packed.paletteRows().data();
+        a.paletteJoints = packed.paletteJoints().data();
+        a.paletteWeights = packed.paletteWeights().data();
+    }
     a.bindPositions = restPositions.empty() ? packed.positions().data() : restPositions.data();
     a.bindNormals = normals.empty() ? nullptr : packed.normals().data();
     a.centers = blend == BlendKind::CenterOfRotation ? centers.data() : nullptr;

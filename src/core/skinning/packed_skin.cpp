@@ -22,6 +22,20 @@ void putSoA(std::vector<float>& rows, int v, const Vec3& p) {
     rows[base + 2 * kBlock] = p.z();
 }
 
+// Whether LBS should blend a block through a dense palette of `distinct` joints rather than
+// through its `rows` influence rows. A row costs, per matrix element, a fetch of each lane's
+// joint (a load and a register permute up to 32 joints, one more permute per 32 joints up
+// to 128, a gather beyond) and an FMA; a palette joint costs one FMA with a broadcast load.
+// The costs of a row, in palette joints, were measured on the AVX-512 machine of
+// docs/performance.md (loaded; 2026-12-15): about 1.5 up to 32 joints (Model1: 0.27 against
+// 0.18 ns a vertex) and about 24 with gathers (a random 200-joint rig: 4.6 against 0.19 ns);
+// 20 is taken, on the safe side. The 33..128 range is the chunked permute's estimate, not
+// measured.
+bool paletteIsCheaper(int distinct, int rows, int skeletonJoints) {
+    const int halfRowCost = skeletonJoints <= 32 ? 3 : skeletonJoints <= 128 ? 2 * (1 + (skeletonJoints + 31) / 32) : 40;
+    return 2 * distinct <= rows * halfRowCost;
+}
+
 }  // namespace
 
 PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, const SkinWeights& w) {
@@ -73,6 +87,33 @@ PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec
         }
         blockRow_.push_back(static_cast<std::uint32_t>(joints_.size() / kBlock));
     }
+    for (int b = 0; b < blocks; ++b) addPalette(b);
+}
+
+void PackedSkin::addPalette(std::size_t b) {
+    const std::size_t r0 = blockRow_[b], r1 = blockRow_[b + 1];
+    std::vector<std::int32_t> distinct;
+    for (std::size_t i = r0 * kBlock; i < r1 * kBlock; ++i)
+        if (weights_[i] != 0.0f) distinct.push_back(joints_[i]);
+    std::sort(distinct.begin(), distinct.end());  // by joint: neighbouring table entries
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    if (!distinct.empty() && paletteIsCheaper(static_cast<int>(distinct.size()), static_cast<int>(r1 - r0), requiredJoints_)) {
+        const std::size_t first = paletteJoints_.size();
+        paletteJoints_.insert(paletteJoints_.end(), distinct.begin(), distinct.end());
+        paletteWeights_.resize(paletteJoints_.size() * kBlock, 0.0f);
+        for (std::size_t i = r0 * kBlock; i < r1 * kBlock; ++i) {
+            if (weights_[i] == 0.0f) continue;  // padding, or a zero weight: adds nothing
+            const auto at = std::lower_bound(distinct.begin(), distinct.end(), joints_[i]) - distinct.begin();
+            paletteWeights_[(first + static_cast<std::size_t>(at)) * kBlock + i % kBlock] += weights_[i];
+        }
+    }
+    paletteRow_.push_back(static_cast<std::uint32_t>(paletteJoints_.size()));
+}
+
+int PackedSkin::paletteBlockCount() const {
+    int n = 0;
+    for (std::size_t b = 0; b + 1 < paletteRow_.size(); ++b) n += paletteRow_[b + 1] > paletteRow_[b];
+    return n;
 }
 
 void PackedSkin::packPositions(std::span<const Vec3> positions, std::vector<float>& out) const {
@@ -83,11 +124,18 @@ void PackedSkin::packPositions(std::span<const Vec3> positions, std::vector<floa
     for (int v = 0; v < vertexCount_; ++v) putSoA(out, v, positions[v]);
 }
 
-std::size_t PackedSkin::bytesPerCall(bool withNormals) const {
+std::size_t PackedSkin::bytesPerCall(bool withNormals, bool linearBlend) const {
     const std::size_t perVertexSet = positions_.size() * sizeof(float);  // one packed x, y, z set
     const std::size_t output = static_cast<std::size_t>(vertexCount_) * 3 * sizeof(float);
-    std::size_t bytes = perVertexSet + output + joints_.size() * sizeof(std::int32_t) +
-                        weights_.size() * sizeof(float) + blockRow_.size() * sizeof(std::uint32_t);
+    std::size_t rowsRead = joints_.size();  // row entries, one joint and one weight each
+    std::size_t bytes = perVertexSet + output + blockRow_.size() * sizeof(std::uint32_t);
+    if (linearBlend) {
+        for (std::size_t b = 0; b + 1 < paletteRow_.size(); ++b)
+            if (paletteRow_[b + 1] > paletteRow_[b]) rowsRead -= (blockRow_[b + 1] - blockRow_[b]) * kBlock;
+        bytes += paletteRow_.size() * sizeof(std::uint32_t) + paletteJoints_.size() * sizeof(std::int32_t) +
+                 paletteWeights_.size() * sizeof(float);
+    }
+    bytes += rowsRead * (sizeof(std::int32_t) + sizeof(float));
     if (withNormals) bytes += perVertexSet + output;
     return bytes;
 }

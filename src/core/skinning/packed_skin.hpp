@@ -10,6 +10,14 @@
 // Grouping vertices by influence count would halve that work but scatter the output; see
 // docs/performance.md. Each vertex's influences are sorted heaviest first: DQS flips signs
 // against the first one.
+//
+// For LBS a block may also carry a dense joint palette: the distinct joints its 16 vertices
+// use, and per palette joint one row of 16 lane weights (0 where a vertex does not use it).
+// LBS then blends one broadcast matrix per palette joint instead of fetching one matrix per
+// lane and influence row: no permute, no gather, whatever the skeleton's size, and no
+// padding to the widest vertex. A block gets a palette when that is cheaper than its rows
+// (paletteIsCheaper() in packed_skin.cpp); DQS and CoR always read the rows, since they
+// align signs to each vertex's heaviest influence.
 #pragma once
 
 #include <cstdint>
@@ -46,13 +54,20 @@ public:
     // The bytes one skinning call must move: every packed array it reads (rest positions,
     // normals if asked, joints, weights, block rows) and the outputs it writes, counted as
     // STREAM counts (a written byte once), for the memory floor of `bench skin`.
-    std::size_t bytesPerCall(bool withNormals) const;
+    // LBS reads a block's palette instead of its rows where it has one.
+    std::size_t bytesPerCall(bool withNormals, bool linearBlend = false) const;
 
     const std::vector<std::uint32_t>& blockRows() const { return blockRow_; }
     const std::vector<std::int32_t>& joints() const { return joints_; }
     const std::vector<float>& weights() const { return weights_; }
     const std::vector<float>& positions() const { return positions_; }
     const std::vector<float>& normals() const { return normals_; }
+    // Block b's palette is entries [paletteRows()[b], paletteRows()[b+1]) of paletteJoints()
+    // and, kBlock floats an entry, of paletteWeights(); an empty range: the block has none.
+    const std::vector<std::uint32_t>& paletteRows() const { return paletteRow_; }
+    const std::vector<std::int32_t>& paletteJoints() const { return paletteJoints_; }
+    const std::vector<float>& paletteWeights() const { return paletteWeights_; }
+    int paletteBlockCount() const;  // blocks that have a palette
 
 private:
     int vertexCount_ = 0;
@@ -61,6 +76,11 @@ private:
     std::vector<std::int32_t> joints_;
     std::vector<float> weights_;
     std::vector<float> positions_, normals_;
+    std::vector<std::uint32_t> paletteRow_{0};
+    std::vector<std::int32_t> paletteJoints_;
+    std::vector<float> paletteWeights_;
+
+    void addPalette(std::size_t block);  // after all rows, once requiredJoints_ is known
 };
 
 // The character's PackedSkin, built on first use and shared by everything that skins it.

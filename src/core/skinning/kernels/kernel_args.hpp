@@ -35,6 +35,12 @@ struct KernelArgs {
     const std::uint32_t* blockRow = nullptr;
     const std::int32_t* joints = nullptr;
     const float* weights = nullptr;
+    // LBS only, where a block has one: its dense palette (packed_skin.hpp). Block b's palette
+    // is entries [paletteRow[b], paletteRow[b+1]) of paletteJoints and, kBlock lane weights
+    // an entry, of paletteWeights; an empty range means the rows above. nullptr: rows only.
+    const std::uint32_t* paletteRow = nullptr;
+    const std::int32_t* paletteJoints = nullptr;
+    const float* paletteWeights = nullptr;
     // Bind positions (and normals) per block: x row, y row, z row.
     const float* bindPositions = nullptr;
     const float* bindNormals = nullptr;  // nullptr: positions only

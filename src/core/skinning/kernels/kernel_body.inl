@@ -13,7 +13,8 @@
 //
 // Choices made once per call (never per vertex): the method, positions only or with
 // normals, and the fetch policy (a register permute when the joints fit, a gather
-// otherwise). The influence count is per block: the loop runs to the block's widest vertex.
+// otherwise). The influence count is per block: the loop runs to the block's widest vertex,
+// or, for LBS, over the block's palette where it has one (one test per block).
 #pragma once
 
 #include "core/skinning/kernels/kernel_args.hpp"
@@ -32,15 +33,26 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     const std::size_t stride = static_cast<std::size_t>(a.tableStride);
     for (std::size_t b = b0; b < b1; ++b) {
         const std::size_t r0 = a.blockRow[b], r1 = a.blockRow[b + 1];
+        const std::size_t p0 = a.paletteRow ? a.paletteRow[b] : 0, p1 = a.paletteRow ? a.paletteRow[b + 1] : 0;
         const std::size_t firstVertex = b * kBlock;
         for (int s = 0; s < kBlock; s += S::W) {
             if (firstVertex + s >= a.vertexCount) break;
             V m[12];
             for (V& e : m) e = S::zero();
-            for (std::size_t r = r0; r < r1; ++r) {
-                const F fetch(a, S::loadi(a.joints + r * kBlock + s));
-                const V w = S::load(a.weights + r * kBlock + s);
-                for (int e = 0; e < 12; ++e) m[e] = S::fma(w, fetch.get(table + e * stride), m[e]);
+            if (p0 != p1) {
+                // The block's palette: every lane blends each palette joint's matrix, broadcast,
+                // by its own weight (0 where the lane's vertex does not use that joint).
+                for (std::size_t p = p0; p < p1; ++p) {
+                    const V w = S::load(a.paletteWeights + p * kBlock + s);
+                    const float* col = table + a.paletteJoints[p];
+                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(col[e * stride]), m[e]);
+                }
+            } else {
+                for (std::size_t r = r0; r < r1; ++r) {
+                    const F fetch(a, S::loadi(a.joints + r * kBlock + s));
+                    const V w = S::load(a.weights + r * kBlock + s);
+                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, fetch.get(table + e * stride), m[e]);
+                }
             }
             const float* p = a.bindPositions + b * 3 * kBlock + s;
             const V x = S::load(p), y = S::load(p + kBlock), z = S::load(p + 2 * kBlock);
