@@ -17,6 +17,7 @@ marionette_add_gtest(io_tests
     gltf_round_trip_test.cpp
     assimp_test.cpp
     obj_materials_test.cpp
+    file_text_test.cpp
   LIBS marionette_core nlohmann_json::nlohmann_json assimp::assimp
   ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports}
   PROPERTIES ${exporter_properties})

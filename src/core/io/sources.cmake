@@ -23,6 +23,7 @@ target_sources(marionette_core PRIVATE
   io/obj/obj_materials.cpp
   io/image_file.cpp
   io/mapped_file.cpp
+  io/file_text.cpp
   io/rest_binding.cpp
 )
 

@@ -1,9 +1,11 @@
 #include "core/io/course/attach_reader.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <vector>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/file_text.hpp"
 #include "core/io/text_scanner.hpp"
 
 namespace marionette {
@@ -55,6 +57,13 @@ SkinWeights parseAttach(std::string_view text, const std::string& source, int jo
     const int columns = jointCount - 1;
     SkinWeights w;
     w.offsets.reserve(vertexCount + 1);
+    // Room for every nonzero weight at once, so the arrays never move while they grow: a row
+    // holds at most `columns`, and each takes two characters at least ("1 "). Pages of the
+    // room left over are never touched, so they cost no memory.
+    const std::size_t most = std::min(static_cast<std::size_t>(std::max(vertexCount, 0)) * static_cast<std::size_t>(std::max(columns, 0)),
+                                      text.size() / 2 + 1);
+    w.joints.reserve(most);
+    w.weights.reserve(most);
     std::vector<std::pair<std::uint32_t, float>> row;
     int rows = 0;
     while (in.nextLine()) {
@@ -101,7 +110,8 @@ SkinWeights parseAttach(std::string_view text, const std::string& source, int jo
 
 SkinWeights readAttach(const std::string& path, int jointCount, int vertexCount, const std::string& skeletonSource,
                        const std::string& meshSource) {
-    return parseAttach(readTextFile(path), path, jointCount, vertexCount, skeletonSource, meshSource);
+    const FileText file(path);
+    return parseAttach(file.text(), path, jointCount, vertexCount, skeletonSource, meshSource);
 }
 
 void writeAttach(const std::string& path, const SkinWeights& weights, int jointCount) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/io/file_text.hpp"
 #include "core/io/image_file.hpp"
 #include "core/io/text_scanner.hpp"
 
@@ -34,7 +35,10 @@ std::map<std::string, MtlMaterial> parseMtl(std::string_view text, const std::st
 }
 
 ObjWithMaterials readObjWithMaterials(const std::string& path) {
-    ObjContents obj = parseObjContents(readTextFile(path), path);
+    ObjContents obj = [&] {
+        const FileText file(path);
+        return parseObjContents(file.text(), path);
+    }();
     ObjWithMaterials out;
     out.mesh = std::move(obj.mesh);
     if (obj.materialNames.empty()) return out;

@@ -1,5 +1,6 @@
 #include "core/io/obj/obj_reader.hpp"
 
+#include <algorithm>
 #include <limits>
 
 #include "core/io/text_scanner.hpp"
@@ -84,6 +85,11 @@ ObjContents parseObjContents(std::string_view text, const std::string& source) {
     TextScanner in(text, source);
     ObjContents out;
     Mesh& mesh = out.mesh;
+    // Room for as many vertices and triangles as the file has lines, so that neither array
+    // moves while it grows (untouched room costs no memory).
+    const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+    mesh.positions.reserve(lines);
+    mesh.triangles.reserve(lines);
     // Positive indices may name vertices defined later in the file; they are checked at the
     // end, against the line of the largest one. The same for texture coordinates.
     std::int64_t maxIndex = 0, maxUv = 0;
