@@ -100,3 +100,23 @@ TEST(ReaderFastPath, AttachErrorsStillNameTheLine) {
     expectAttachError("0 0.5\n0 abc\n", 3, 2, 2, "is not a number");
     expectAttachError("0 0.5\n0 0.5\n0 1\n", 3, 2, 3, "more weight rows");
 }
+
+// Comments are found once for many lines (the next '#' of the text), yet every line still
+// gets exactly its own: none before, none carried over, several on one line, none at the end.
+TEST(ReaderFastPath, CommentsBelongToTheirOwnLines) {
+    TextScanner in("a b\nc d # one\r\nplain\n#whole\n\nx#y#z\nlast", "t");
+    const std::pair<std::string_view, std::string_view> want[] = {
+        {"a b", ""}, {"c d ", "# one"}, {"plain", ""}, {"", "#whole"}, {"", ""}, {"x", "#y#z"}, {"last", ""}};
+    for (const auto& [line, comment] : want) {
+        ASSERT_TRUE(in.nextLine());
+        EXPECT_EQ(in.line(), line) << in.lineNumber();
+        EXPECT_EQ(in.comment(), comment) << in.lineNumber();
+    }
+    EXPECT_FALSE(in.nextLine());
+    TextScanner end("1 2\n3 4 #", "t");
+    ASSERT_TRUE(end.nextLine());
+    EXPECT_EQ(end.comment(), "");
+    ASSERT_TRUE(end.nextLine());
+    EXPECT_EQ(end.line(), "3 4 ");
+    EXPECT_EQ(end.comment(), "#");
+}

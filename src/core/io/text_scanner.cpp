@@ -43,12 +43,17 @@ bool TextScanner::nextLine() {
     if (pos_ >= text_.size()) return false;
     std::size_t end = text_.find('\n', pos_);
     if (end == std::string_view::npos) end = text_.size();
-    std::string_view l = text_.substr(pos_, end - pos_);
+    const std::size_t start = pos_;
+    std::string_view l = text_.substr(start, end - start);
     pos_ = end + 1;
     ++line_;
     if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-    const std::size_t hash = l.find('#');
-    if (hash != std::string_view::npos) {
+    if (!nextHashKnown_ || nextHash_ < start) {
+        nextHash_ = std::min(text_.find('#', start), text_.size());
+        nextHashKnown_ = true;
+    }
+    if (nextHash_ < start + l.size()) {
+        const std::size_t hash = nextHash_ - start;
         comment_ = l.substr(hash);
         l = l.substr(0, hash);
     } else {

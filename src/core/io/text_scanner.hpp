@@ -47,6 +47,11 @@ private:
     std::string_view current_, comment_;
     std::vector<std::string_view> fields_;
     bool split_ = false;
+    // The next '#' at or after the current line's start (text_.size() when there is none),
+    // found once for many lines: most files have no comments, and one search of the whole
+    // text is far cheaper than one per line.
+    std::size_t nextHash_ = 0;
+    bool nextHashKnown_ = false;
 };
 
 // parseFloat's fast path, for readers with their own loops: [-]digits[.digits] with at
