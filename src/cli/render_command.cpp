@@ -1,7 +1,8 @@
 // `marionette render MODEL [--pose POSE | --anim FILE --time T] -o OUT.png`: a picture of a posed
 // character (or of several side by side, or of a scene file), drawn offscreen (EGL, Mesa's
 // surfaceless platform: no display needed) by the viewer's renderer. With a video name
-// (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays MODEL's clip instead (render_video.hpp).
+// (-o OUT.mp4, OUT.gif, OUT%04d.png) it plays MODEL's clip instead, or a scene file's
+// clips, each at its instance's time_offset (render_video.hpp).
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "cli/render_video.hpp"
 #include "cli/scene_source.hpp"
 #include "core/anim/scene_player.hpp"
+#include "core/io/number_format.hpp"
 #include "core/io/image_file.hpp"
 #include "core/scene/scene_bounds.hpp"
 #include "render/color_modes.hpp"
@@ -107,6 +109,31 @@ CharacterPtr withTexture(const Character& c, const std::string& path) {
     return out;
 }
 
+// A scene file's video: every animated instance plays its clip at (scene time - time_offset),
+// the others stay as they are. Without --to it plays from --from (0) until the last clip
+// ends (the largest time_offset + duration); with --loop, for the longest clip's duration,
+// one period of every clip that long, so the video loops seamlessly.
+std::vector<float> sceneVideoTimes(const RenderArgs& args, const Scene& scene) {
+    const std::string name = args.source.model.model;
+    if (!sceneIsAnimated(scene)) {
+        if (!args.video.toGiven())
+            throw CLI::ValidationError("--to", name + " has no animated instance (none has an \"anim\"): give --to for how "
+                                               "long a video of it lasts");
+        return args.video.frameTimes(0.0f, false);
+    }
+    float end = sceneAnimationEnd(scene);
+    if (args.source.pose.loop) {
+        end = 0;
+        for (const Instance& i : scene.instances)
+            if (i.animation.clip) end = std::max(end, i.animation.clip->duration);
+    } else if (!args.video.toGiven() && !(end > args.video.start())) {
+        throw CLI::ValidationError("--to", "every clip of " + name + " has ended by " + shortest(args.video.start()) +
+                                               " s (the last ends at " + shortest(end) + " s: its time_offset + duration); "
+                                               "give --to");
+    }
+    return args.video.frameTimes(end, args.source.pose.loop);
+}
+
 void run(const RenderArgs& args) {
     const ImageSize size = imageSizeOf(args.size);
     const bool video = VideoOptions::isVideo(args.output);  // -o's validator let only images and videos through
@@ -122,10 +149,14 @@ void run(const RenderArgs& args) {
     render::applySceneSettings(scene.settings, options);
     if (scene.empty() && (!args.joint.empty() || !args.select.empty()))
         throw CLI::ValidationError("--joint", "the scene has no instance to pick joints on");
-    const bool oneModel = scene.size() == 1 && !isSceneFile(args.source.model.model);
-    if (!oneModel && (!args.texture.empty() || args.psd.given() || video))
-        throw CLI::ValidationError(!args.texture.empty() ? "--texture" : args.psd.given() ? "--psd" : "--output",
-                                   "--texture, --psd and videos are for one MODEL, not for several or a scene file");
+    const bool sceneFile = isSceneFile(args.source.model.model);
+    const bool oneModel = scene.size() == 1 && !sceneFile;
+    if (!oneModel && (!args.texture.empty() || args.psd.given()))
+        throw CLI::ValidationError(!args.texture.empty() ? "--texture" : "--psd",
+                                   "--texture and --psd are for one MODEL, not for several or a scene file");
+    if (video && !oneModel && !sceneFile)
+        throw CLI::ValidationError("--output", "a video plays one MODEL's clip or a scene file's clips; several MODELs "
+                                               "side by side have none (put them in a .scene file, each with its \"anim\")");
     if (oneModel && !args.texture.empty()) {
         // The same instance (pose, method), on a copy of its character with the image as its material.
         Instance textured(withTexture(scene.instances[0].character(), args.texture), scene.instances[0].name);
@@ -133,14 +164,16 @@ void run(const RenderArgs& args) {
         textured.setPose(scene.instances[0].pose());
         scene.instances[0] = std::move(textured);
     }
-    if (video) {
+    if (video && oneModel) {
         Instance& instance = scene.instances[0];
         const Asset& asset = cache.asset(args.source.model.spec());
         instance.animation = {args.source.pose.chooseClip(asset, instance.characterPtr()).clip, 0.0f, args.source.pose.loop};
     }
     if (oneModel) scene.instances[0].setCorrectives(args.psd.load(scene.instances[0].characterPtr()));
     const CharacterPtr character = scene.empty() ? nullptr : scene.instances[0].characterPtr();
-    const std::vector<float> frameTimes = video ? args.video.frameTimes(sceneAnimationEnd(scene), args.source.pose.loop) : std::vector<float>{};
+    const std::vector<float> frameTimes =
+        !video ? std::vector<float>{}
+               : sceneFile ? sceneVideoTimes(args, scene) : args.video.frameTimes(sceneAnimationEnd(scene), args.source.pose.loop);
     const std::vector<const SkinningMethod*> panes =
         args.compare.empty() ? std::vector<const SkinningMethod*>{} : compareMethods(args.compare);
 
@@ -172,8 +205,12 @@ void run(const RenderArgs& args) {
     const int views = panes.empty() ? 1 : static_cast<int>(panes.size());
     const render::Viewport first{0, 0, width / views, height};
     render::OrbitCamera camera = render::sceneCamera(scene, first.aspect());
-    // A video frames every pose it plays (the rest pose is never shown in it).
-    if (video) camera.frame(animationBounds(scene, frameTimes), first.aspect());
+    // A video frames every pose it plays (the rest pose is never shown in it), unless the
+    // scene file places the camera itself: what it sets holds in every frame.
+    if (video) {
+        camera.frame(animationBounds(scene, frameTimes), first.aspect());
+        render::applySceneCamera(scene.settings.camera, camera);
+    }
     if (!args.camera.empty()) applyCamera(args.camera, camera);
     if (!args.target.empty()) {
         const std::vector<float> p = numbersOf(args.target);
@@ -237,7 +274,8 @@ void addRenderCommand(CLI::App& app) {
     args->source.add(*cmd);
     args->video.add(*cmd);
     cmd->add_option("-o,--output", args->output,
-                    "Output image: .png, .jpg or .jpeg; or a video of the clip: .mp4 (H.264), .gif, or NAME%04d.png frames")
+                    "Output image: .png, .jpg or .jpeg; or a video of the clip (or of a scene file's clips): .mp4 (H.264), "
+                    ".gif, or NAME%04d.png frames")
         ->required()
         ->check(outputPath());
     cmd->add_option("--size", args->size, "Image size WIDTHxHEIGHT (a legend, if any, is inside it)")

@@ -15,7 +15,8 @@ namespace marionette::cli {
 void VideoOptions::add(CLI::App& cmd) {
     cmd.add_option("--fps", fps, "Video: frames a second")->capture_default_str()->check(CLI::Range(0.01, 1000.0));
     fromOption_ = cmd.add_option("--from", from, "Video: the first frame's time in seconds (default 0)");
-    toOption_ = cmd.add_option("--to", to, "Video: the end's time in seconds (default: the clip's end)");
+    toOption_ = cmd.add_option("--to", to, "Video: the end's time in seconds (default: the clip's end; a scene file's: when its "
+                                             "last clip ends)");
 }
 
 bool VideoOptions::isVideo(const std::string& output) { return video::outputKind(output) != video::OutputKind::None; }

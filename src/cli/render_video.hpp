@@ -27,6 +27,9 @@ struct VideoOptions {
     static bool isVideo(const std::string& output);
     // The frame times for a scene whose motion ends at `end`.
     std::vector<float> frameTimes(float end, bool loop) const;
+    bool toGiven() const { return toOption_ && toOption_->count() > 0; }
+    // The first frame's time: --from, else 0.
+    float start() const { return fromOption_ && fromOption_->count() ? from : 0.0f; }
 
 private:
     CLI::Option *fromOption_ = nullptr, *toOption_ = nullptr;

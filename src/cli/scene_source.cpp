@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "core/anim/scene_player.hpp"
 #include "core/io/format_registry.hpp"
 #include "core/io/scene/scene_loader.hpp"
 #include "core/scene/scene_layout.hpp"
@@ -41,13 +42,22 @@ Vec3 parseDirection(const std::string& text) {
 Scene SceneSource::load(AssetCache& cache) const {
     Scene scene;
     if (isSceneFile(model.model)) {
-        if (pose.given()) throw CLI::ValidationError("--pose", "a scene file gives its instances' poses itself");
+        // --time (and --loop) pick the moment of the scene's own clips; a pose or clip of
+        // the command line's would have no instance to go to.
+        if (!pose.pose.empty()) throw CLI::ValidationError("--pose", "a scene file gives its instances' poses itself");
+        if (!pose.anim.empty() || !pose.clip.empty())
+            throw CLI::ValidationError(!pose.anim.empty() ? "--anim" : "--clip",
+                                       "a scene file gives its instances' clips itself (each instance's \"anim\")");
         if (!moreModels.empty())
             throw CLI::ValidationError("MORE", "a scene file names its models itself; give it alone");
         if (!model.skel.empty() || !model.mesh.empty() || !model.weights.empty() || model.skin >= 0 || model.rawWeights)
             throw CLI::ValidationError("MODEL", "--skel, --mesh, --weights, --skin and --raw-weights are for one model, "
                                                 "not for a scene file");
         scene = loadScene(model.model, cache);
+        if (pose.loop)
+            for (Instance& i : scene.instances) i.animation.loop = i.animation.loop || i.animation.clip != nullptr;
+        // A picture shows the scene at --time (0 by default): the first frame of its video.
+        if (!playsClip) ScenePlayer().apply(scene, pose.time);
     } else {
         const AssetSpec first = model.spec();
         const Asset& asset = cache.asset(first);

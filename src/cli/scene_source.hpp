@@ -25,7 +25,8 @@ struct SceneSource {
     bool shadows = false, noShadows = false, reflection = false, noReflection = false;
     std::string light;  // --light X,Y,Z: the way the key light shines
     // A video: the first MODEL plays --anim's clip from its start, so load() poses nothing
-    // from it (no --time needed); the caller sets Instance::animation.
+    // from it (no --time needed); the caller sets Instance::animation. A scene file's
+    // instances keep their own clips, posed frame by frame by the caller.
     bool playsClip = false;
 
     // MODEL [MODEL2 ...], the model options, --pose, --method, the floor switches and --light.
@@ -33,9 +34,11 @@ struct SceneSource {
     void add(CLI::App& cmd, bool required = true);
 
     // Loads the scene: one instance per MODEL (the first posed by --pose), or the scene
-    // file's, every model once through `cache`; the settings carry the switches given.
-    // --method sets every instance's method when given. Throws CLI::ValidationError for
-    // options that do not fit a scene file (--pose, more MODELs, course-file options).
+    // file's, every model once through `cache`, its animated instances posed at --time
+    // (unless playsClip) and all of them looping with --loop; the settings carry the
+    // switches given. --method sets every instance's method when given. Throws
+    // CLI::ValidationError for options that do not fit a scene file (--pose, --anim,
+    // --clip, more MODELs, course-file options).
     Scene load(AssetCache& cache) const;
     // The clip the first MODEL plays: --anim/--clip's (retargeted onto it), else MODEL's own
     // first (a BVH's motion), else null; a scene file's instances play none. Throws as
