@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/anim/scene_player.hpp"
+#include "core/io/gltf/gltf_writer.hpp"
 #include "core/io/pose_file.hpp"
 #include "core/io/text_scanner.hpp"
 #include "core/scene/scene_bounds.hpp"
@@ -227,4 +229,28 @@ TEST_F(SceneFiles, SideBySideSpacesModelsByTheirBounds) {
     EXPECT_NEAR(b.front().min.x(), -b.back().max.x(), 1e-4f);  // the row is centered
     const Bounds all = sceneRestBounds(s);
     EXPECT_NEAR(all.center().x(), 0.0f, 1e-4f);
+}
+
+// An instance's "anim" in .keys form is read for its character, as `--anim` reads it: the
+// lines turn on top of the rest rotation. A model with a rest rotation (a glTF joint's) shows
+// the difference: read alone, the keys would replace the rest rotation instead.
+TEST_F(SceneFiles, KeysPlayOnTopOfTheInstancesRestPose) {
+    Character turned = *loadCharacter(AssetSpec::fromArgument("humanoid"));
+    std::vector<Joint> joints = turned.skeleton.joints();
+    joints[1].rest.rotation = Quat(Eigen::AngleAxisf(0.7f, Vec3::UnitX()));
+    turned.skeleton = Skeleton::fromJoints(joints);
+    Asset asset;
+    asset.characters.push_back(std::make_shared<Character>(turned));
+    writeGltf(asset, path("turned.glb"), {});
+    write("bend.keys", "key 0\n0 0 0\n0 0 0.5\nkey 1\n0 0 0\n0 0 0.5\n");
+    write("s.scene", R"({"instances": [{"model": "turned.glb", "anim": "bend.keys"}]})");
+    AssetCache cache;
+    Scene scene = loadScene(path("s.scene"), cache);
+    ScenePlayer().apply(scene, 0.5f);
+    const Instance& instance = scene.instances[0];
+    Pose expected = Pose::rest(instance.character().skeleton);
+    setJointEuler(instance.character().skeleton, expected, 1, Vec3(0, 0, 0.5f));
+    EXPECT_TRUE(instance.pose().local[1].rotation.isApprox(expected.local[1].rotation, 1e-5f))
+        << "the keys did not turn on top of the rest rotation";
+    EXPECT_TRUE(jointEuler(instance.character().skeleton, instance.pose(), 1).isApprox(Vec3(0, 0, 0.5f), 1e-4f));
 }

@@ -1,5 +1,6 @@
 #include "core/io/asset_cache.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <system_error>
 
@@ -30,6 +31,9 @@ std::string AssetCache::keyOf(const AssetSpec& spec) {
                       canonicalPath(spec.weights);
     if (spec.rawWeights) key += "|raw";
     if (spec.weightsOptional) key += "|weights-optional";
+    // Clips read for one character (a .keys file's lines are relative to its rest pose) are
+    // another asset than the same file read for another: one read per character.
+    if (spec.clipsFor) key += "|for:" + std::to_string(reinterpret_cast<std::uintptr_t>(spec.clipsFor.get()));
     return key;
 }
 

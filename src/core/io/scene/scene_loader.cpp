@@ -118,7 +118,11 @@ Scene buildScene(const SceneFile& file, const std::string& path, AssetCache& cac
         if (!in.anim.empty()) {
             instance.source.anim = resolve(in.anim, folder);
             instance.animation.clip = forInstance(path, pointer + "/anim", [&] {
-                const Asset& asset = cache.asset(AssetSpec::fromArgument(instance.source.anim));
+                // A .keys file's lines are relative to the character's rest pose: read it for
+                // this character, as `--anim` does (AssetSpec::clipsFor).
+                AssetSpec spec = AssetSpec::fromArgument(instance.source.anim);
+                spec.clipsFor = character;
+                const Asset& asset = cache.asset(spec);
                 ClipPtr clip = findClip(asset, in.clip);
                 checkClipFits(*clip, character->skeleton, asset.source);
                 return clip;
