@@ -50,3 +50,6 @@ set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS win
 # The Scene tool (outliner, light, shadows, reflection, scene files) in the real window.
 marionette_add_shell_test(scene_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_window_test.sh)
 set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+# The joint list and sliders on the second instance of a scene, selected in the outliner.
+marionette_add_shell_test(scene_sliders_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_sliders_window_test.sh)
+set_tests_properties(scene_sliders_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
