@@ -68,6 +68,13 @@ mkdir "$tmp/m" "$tmp/n"
 "$M" render "$tmp/s/close.scene" --size 240x150 --fps 1 -o "$tmp/n/n%04d.png" 2>/dev/null && ok || bad "frames without reflection"
 for k in 0000 0001 0002; do expect_unlike "frame $k has the reflection" "$tmp/m/m$k.png" "$tmp/n/n$k.png"; done
 
+# The examples' crowd: three instances of one clip, 0.5 s apart: 0 to 1 + 2 s at 2 fps.
+root=$(cd "$(dirname "${TEST_LIB:-$0}")/.." && pwd)
+if [ -f "$root/examples/wave_crowd.scene" ] && [ -d "$root/data/course" ]; then
+  "$M" render "$root/examples/wave_crowd.scene" --size 48x32 --fps 2 -o "$tmp/crowd.gif" 2>/dev/null && ok || bad "examples/wave_crowd.scene"
+  [ "$(probe "$tmp/crowd.gif")" = "gif,48,32,7" ] && ok || bad "crowd gif: $(probe "$tmp/crowd.gif")"
+fi
+
 # A scene without clips: a video needs --to (a usage error, exit 64); with --to, a still video.
 expect_status "no animated instance" 64 "no animated instance" "$M" render "$tmp/s/still.scene" -o "$tmp/never.mp4"
 "$M" render "$tmp/s/still.scene" --size 64x48 --fps 4 --to 0.5 -o "$tmp/still.gif" 2>/dev/null && ok || bad "a still scene with --to"
