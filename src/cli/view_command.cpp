@@ -14,6 +14,7 @@
 #include "cli/model_options.hpp"
 #include "cli/scene_source.hpp"
 #include "cli/option_values.hpp"
+#include "cli/psd_option.hpp"
 #include "core/io/format_registry.hpp"
 
 namespace marionette::cli {
@@ -22,6 +23,7 @@ namespace {
 
 struct ViewArgs {
     SceneSource source;  // MODEL [MORE...] or S.scene, --pose, --method, --shadows, --reflection, --light
+    PsdOptions psd;      // --psd FILE: correctives on the one MODEL's instance, over its --method
     std::string size = "1280x800";
 };
 
@@ -39,7 +41,11 @@ void runView(const ViewArgs& args) {
     options.posePath = source.pose.pose;
     source.pose.pose.clear();
     AssetCache cache;
+    if (args.psd.given() && (isSceneFile(source.model.model) || !source.moreModels.empty()))
+        throw CLI::ValidationError("--psd", "--psd is for one MODEL, not for several or a scene file");
     Scene scene = source.load(cache);
+    // As in pose and render: a bad .psd file is its `file:line: what` before any window opens.
+    if (args.psd.given()) scene.instances[0].setCorrectives(args.psd.load(scene.instances[0].characterPtr()));
     // What it plays: --anim (or --clip) if given, else MODEL's own motion (a BVH's), if any.
     options.clip = source.clip(cache);
     options.time = source.pose.time;
@@ -67,6 +73,7 @@ void refuseUnknownWord(const CLI::App& app, const std::string& word) {
 
 void addViewOptions(CLI::App& cmd, ViewArgs& args) {
     args.source.add(cmd, false);
+    args.psd.add(cmd);
     cmd.add_option("--size", args.size, "Window size WIDTHxHEIGHT")
         ->capture_default_str()
         ->check(imageSizeValidator({200, 150}, 16384));

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/builtin/builtin_characters.hpp"
+#include "core/psd/pose_space_deformer.hpp"
 
 namespace marionette::app {
 namespace {
@@ -77,6 +78,17 @@ TEST(PaneView, LabelsSayTheMethodAndTheCaption) {
     EXPECT_EQ(PaneView({&scene, nullptr, {}}, {}, 1, 1, camera()).label(), defaultSkinningMethod().shortLabel);
     EXPECT_EQ(PaneView({&scene, findSkinningMethod("dqs"), "automatic weights"}, {}, 1, 1, camera()).label(),
               "DQS, automatic weights");
+}
+
+TEST(PaneView, LabelsSayWhenCorrectivesApply) {
+    Scene scene;
+    scene.instances.emplace_back(makeBuiltinCharacter("humanoid"));
+    Instance& instance = scene.instances[0];
+    // One example: the rest mesh itself, at a bent first joint's pose.
+    PsdExample example{Pose::rest(instance.character().skeleton), instance.character().mesh.positions, "test"};
+    example.pose.local[1].rotation = Quat(Eigen::AngleAxisf(0.7f, Vec3::UnitX())) * example.pose.local[1].rotation;
+    instance.setCorrectives(std::make_shared<PoseSpaceDeformer>(instance.characterPtr(), std::vector{example}));
+    EXPECT_EQ(PaneView({&scene, nullptr, {}}, {}, 1, 1, camera()).label(), std::string(defaultSkinningMethod().shortLabel) + " + PSD");
 }
 
 TEST(PaneRects, OneToThreeSideBySideFourInAGrid) {

@@ -33,6 +33,13 @@ std::string PaneView::label() const {
         }
     }
     std::string text = m ? m->shortLabel : "each instance's method";
+    // Pose-space correctives (view --psd, the Sculpt tool's examples) go over the method.
+    if (spec_.scene)
+        for (const Instance& i : spec_.scene->instances)
+            if (i.correctives()) {
+                text += " + PSD";
+                break;
+            }
     if (!spec_.caption.empty()) text += ", " + spec_.caption;
     return text;
 }

@@ -51,8 +51,9 @@ public:
     const SkinningMethod& methodFor(const Instance& instance) const {
         return spec_.method ? *spec_.method : *instance.method;
     }
-    // "LBS", "DQS, automatic weights": what the pane's corner says. The method is the
-    // override, or that of the scene's first instance when all instances agree.
+    // "LBS", "DQS, automatic weights", "LBS + PSD": what the pane's corner says. The method
+    // is the override, or that of the scene's first instance when all instances agree;
+    // " + PSD" when an instance has pose-space correctives.
     std::string label() const;
 
     const ScreenRect& rect() const { return rect_; }
