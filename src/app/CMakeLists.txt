@@ -16,6 +16,7 @@ add_library(marionette_app_model STATIC
   document/scene_commands.cpp
   tools/pane_view.cpp
   tools/rotate_gizmo.cpp
+  tools/sculpt_brush.cpp
   status_line.cpp
   directory_listing.cpp
   auto_weights_job.cpp

@@ -130,7 +130,9 @@ void ViewerApp::drawSidePanel() {
         }
         const float top = ImGui::GetCursorPosY();
         ImGui::PushID(t);
-        if (ImGui::CollapsingHeader(t->name(), t->startsExpanded() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) t->drawPanel(ctx);
+        const bool expanded = ImGui::CollapsingHeader(t->name(), t->startsExpanded() ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        probe_.item(std::string("section:") + t->name());  // for window tests that open a section
+        if (expanded) t->drawPanel(ctx);
         ImGui::PopID();
         sectionHeights_[t] = ImGui::GetCursorPosY() - top;
     }

@@ -14,6 +14,7 @@ marionette_add_gtest(app_tests
     slider_format_test.cpp
     clip_commands_test.cpp
     rotate_gizmo_test.cpp
+    sculpt_brush_test.cpp
   LIBS marionette_app_model)
 
 marionette_add_gtest(viewer_tools_tests
@@ -50,3 +51,6 @@ set_tests_properties(ik_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS win
 # The Scene tool (outliner, light, shadows, reflection, scene files) in the real window.
 marionette_add_shell_test(scene_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_window_test.sh)
 set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+# The Sculpt tool (strokes, add as corrective, undo, save) and `view --psd` in the real window.
+marionette_add_shell_test(sculpt_window ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_window_test.sh)
+set_tests_properties(sculpt_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
