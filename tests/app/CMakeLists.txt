@@ -54,3 +54,6 @@ set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS 
 # The Sculpt tool (strokes, add as corrective, undo, save) and `view --psd` in the real window.
 marionette_add_shell_test(sculpt_window ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_window_test.sh)
 set_tests_properties(sculpt_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+# The Metrics panel's values against `marionette metrics --json`, in the real window.
+marionette_add_shell_test(metrics_window ${CMAKE_CURRENT_SOURCE_DIR}/metrics_window_test.sh)
+set_tests_properties(metrics_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
