@@ -42,7 +42,7 @@ agree() {
   read -r -a want <<<"$(json_worst)"
   [ "${got[0]}" = "${want[0]}" ] && near "${got[1]}" "${want[1]}" && ok ||
     bad "$1 worst region: panel ${got[*]}, metrics ${want[*]}"
-  echo "$1: measured in $(state metrics:ms) ms"
+  echo "$1: measured in $(state metrics:ms) ms; the rest basis took $(state metrics:basis-ms) ms"
 }
 
 start_viewer "$C/Model1" --pose "$tmp/bend.pose" || exit 1

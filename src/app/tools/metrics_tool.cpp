@@ -4,10 +4,12 @@
 // agree: volume change of the closed parts, edge strain max/mean/p95, triangle area change
 // max/mean/p95, and the joint region whose volume changed most.
 //
-// Measuring Model1 takes a few milliseconds (the panel says how long each took), cheap next
-// to a frame but not free: it runs only while the section is open, again only when the pose,
-// the method or the correctives change, and at most every kMinInterval during a drag (the
-// last pose of a drag is always measured: the tool asks for frames until it has been).
+// Measuring Model1 (13,336 vertices) takes milliseconds a pose (the panel says how long; the
+// numbers are in docs/deformers.md), after building the character's rest basis once, which
+// takes a few hundred: cheap next to a frame but not free, so it runs only while the
+// section is open, again only when the pose, the method or the correctives change, and at
+// most every kMinInterval during a drag (the last pose of a drag is always measured: the
+// tool asks for frames until it has been).
 #include <imgui.h>
 
 #include <chrono>
@@ -78,12 +80,20 @@ private:
     };
 
     void measure(const Instance& instance, const SkinningMethod& method, const Key& key) {
+        // The basis (edges, regions and their cuts at rest) is built once per character and
+        // cached on it: timed apart, so the panel says what each new pose costs.
         const Clock::time_point start = Clock::now();
-        basis_ = metricsBasis(instance.character());  // built once per character, cached on it
+        basis_ = metricsBasis(instance.character());
+        const Clock::time_point built = Clock::now();
+        if (basisOf_ != &instance.character()) {
+            basisMilliseconds_ = std::chrono::duration<double, std::milli>(built - start).count();
+            basisOf_ = &instance.character();
+        }
         result_ = basis_->measure(instance.positions(method));
         lastMeasure_ = Clock::now();
-        milliseconds_ = std::chrono::duration<double, std::milli>(lastMeasure_ - start).count();
+        milliseconds_ = std::chrono::duration<double, std::milli>(lastMeasure_ - built).count();
         measured_ = key;
+        measured_psd_ = instance.correctives() != nullptr;
         stale_ = false;
         worst_ = -1;
         for (std::size_t i = 0; i < result_->regions.size(); ++i)
@@ -95,7 +105,7 @@ private:
         const DeformationMetrics& m = *result_;
         const MeshParts& parts = basis_->parts();
         const bool hasVolume = parts.closedCount() > 0;
-        ImGui::Text("%s in this pose, against rest", method.label);
+        ImGui::Text("%s%s, this pose against rest", method.shortLabel, measured_psd_ ? " + PSD" : "");
         if (!hasVolume) ImGui::TextDisabled("volume: no closed part to measure");
         else {
             ImGui::Text("volume change  %s", percent(m.volumeChange(), true).c_str());
@@ -115,7 +125,8 @@ private:
             worstLabel = c.skeleton.joint(r.joint).name;
             ImGui::Text("worst region   %s %s", worstLabel.c_str(), percent(r.change(), true).c_str());
         }
-        ImGui::TextDisabled("measured in %.1f ms", milliseconds_);
+        ImGui::TextDisabled("measured in %.1f ms (skinning and measuring; the rest basis: %.0f ms, once)", milliseconds_,
+                            basisMilliseconds_);
 
         ctx.probe.state("metrics:method", method.id);
         ctx.probe.state("metrics:volume-change", hasVolume ? fraction(m.volumeChange()) : "n/a");
@@ -125,6 +136,7 @@ private:
         ctx.probe.state("metrics:worst-region",
                         worst_ >= 0 ? worstLabel + " " + fraction(m.regions[worst_].change()) : std::string("-"));
         ctx.probe.state("metrics:ms", fraction(milliseconds_));
+        ctx.probe.state("metrics:basis-ms", fraction(basisMilliseconds_));
         ctx.probe.state("metrics:revision", std::to_string(measured_.revision));
     }
 
@@ -138,12 +150,13 @@ private:
         }
     }
 
-    bool shown_ = false, stale_ = false;
+    bool shown_ = false, stale_ = false, measured_psd_ = false;
     Key measured_;
     std::shared_ptr<const MetricsBasis> basis_;
     std::optional<DeformationMetrics> result_;
     int worst_ = -1;
-    double milliseconds_ = 0;
+    double milliseconds_ = 0, basisMilliseconds_ = 0;
+    const Character* basisOf_ = nullptr;
     Clock::time_point lastMeasure_{};
 };
 
