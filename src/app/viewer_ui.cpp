@@ -77,8 +77,10 @@ void ViewerApp::drawMenuBar() {
             }
             case Menu::Tools:
                 for (const auto& t : tools_)
-                    if (t->panelPlace() != PanelPlace::None && ImGui::MenuItem(t->name(), nullptr, t->open))
-                        t->open = !t->open;
+                    if (t->panelPlace() != PanelPlace::None) {
+                        if (ImGui::MenuItem(t->name(), nullptr, t->open)) t->open = !t->open;
+                        probe_.item(std::string("menu:tool:") + t->name());
+                    }
                 break;
             case Menu::Help:
                 if (ImGui::MenuItem("Keys and mouse", shortcutFor(ViewerAction::Help), helpOpen_)) helpOpen_ = !helpOpen_;

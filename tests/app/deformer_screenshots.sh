@@ -25,11 +25,11 @@ shot sculpt
 keep sculpt sculpt-grab.png
 click sculpt:add
 wait_for '^state sculpt:examples 1$' || exit 1
-# Room for the Metrics section: the Joints and Sculpt sections closed.
-click section:Sculpt; settle
-click section:Joints; settle
-click section:Metrics
+click menu:Tools
+click menu:tool:Metrics
 wait_for '^state metrics:method ' || exit 1
+settle
+drag 1 450 48 -15 370  # the window by its title bar, to the bottom left, off the character
 xdotool mousemove 150 690; sleep 0.5
 shot metrics
 keep metrics metrics-panel.png

@@ -46,7 +46,8 @@ agree() {
 }
 
 start_viewer "$C/Model1" --pose "$tmp/bend.pose" || exit 1
-click section:Metrics
+click menu:Tools
+click menu:tool:Metrics
 agree lbs
 [ "$(state metrics:volume-change)" != "0" ] && ok || bad "a bent pose changes no volume"
 # d: the next method; the panel follows.

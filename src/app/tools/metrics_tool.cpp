@@ -7,7 +7,7 @@
 // Measuring Model1 (13,336 vertices) takes milliseconds a pose (the panel says how long; the
 // numbers are in docs/deformers.md), after building the character's rest basis once, which
 // takes a few hundred: cheap next to a frame but not free, so it runs only while the
-// section is open, again only when the pose, the method or the correctives change, and at
+// window is open, again only when the pose, the method or the correctives change, and at
 // most every kMinInterval during a drag (the last pose of a drag is always measured: the
 // tool asks for frames until it has been).
 #include <imgui.h>
@@ -41,12 +41,16 @@ std::string percent(double f, bool sign) {
 
 class MetricsTool final : public Tool {
 public:
+    // A window of its own, opened from the Tools menu: the side panel has no room left for
+    // one more section without cutting the joint list short.
+    MetricsTool() { open = false; }
     const char* name() const override { return "Metrics"; }
+    PanelPlace panelPlace() const override { return PanelPlace::Window; }
 
     bool busy() const override { return shown_ && stale_; }
 
     void update(ToolContext&) override {
-        // Set again by drawPanel if the section is still open this frame.
+        // Set again by drawPanel if the window is still open this frame.
         shown_ = false;
     }
 
@@ -125,8 +129,7 @@ private:
             worstLabel = c.skeleton.joint(r.joint).name;
             ImGui::Text("worst region   %s %s", worstLabel.c_str(), percent(r.change(), true).c_str());
         }
-        ImGui::TextDisabled("measured in %.1f ms (skinning and measuring; the rest basis: %.0f ms, once)", milliseconds_,
-                            basisMilliseconds_);
+        ImGui::TextDisabled("measured in %.1f ms (the rest basis: %.0f ms, once)", milliseconds_, basisMilliseconds_);
 
         ctx.probe.state("metrics:method", method.id);
         ctx.probe.state("metrics:volume-change", hasVolume ? fraction(m.volumeChange()) : "n/a");
