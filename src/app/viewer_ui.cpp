@@ -77,8 +77,10 @@ void ViewerApp::drawMenuBar() {
             }
             case Menu::Tools:
                 for (const auto& t : tools_)
-                    if (t->panelPlace() != PanelPlace::None && ImGui::MenuItem(t->name(), nullptr, t->open))
-                        t->open = !t->open;
+                    if (t->panelPlace() != PanelPlace::None) {
+                        if (ImGui::MenuItem(t->name(), nullptr, t->open)) t->open = !t->open;
+                        probe_.item(std::string("menu:tool:") + t->name());
+                    }
                 break;
             case Menu::Help:
                 if (ImGui::MenuItem("Keys and mouse", shortcutFor(ViewerAction::Help), helpOpen_)) helpOpen_ = !helpOpen_;
@@ -130,7 +132,9 @@ void ViewerApp::drawSidePanel() {
         }
         const float top = ImGui::GetCursorPosY();
         ImGui::PushID(t);
-        if (ImGui::CollapsingHeader(t->name(), t->startsExpanded() ? ImGuiTreeNodeFlags_DefaultOpen : 0)) t->drawPanel(ctx);
+        const bool expanded = ImGui::CollapsingHeader(t->name(), t->startsExpanded() ? ImGuiTreeNodeFlags_DefaultOpen : 0);
+        probe_.item(std::string("section:") + t->name());  // for window tests that open a section
+        if (expanded) t->drawPanel(ctx);
         ImGui::PopID();
         sectionHeights_[t] = ImGui::GetCursorPosY() - top;
     }

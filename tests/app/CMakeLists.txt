@@ -14,6 +14,7 @@ marionette_add_gtest(app_tests
     slider_format_test.cpp
     clip_commands_test.cpp
     rotate_gizmo_test.cpp
+    sculpt_brush_test.cpp
   LIBS marionette_app_model)
 
 marionette_add_gtest(viewer_tools_tests
@@ -53,3 +54,9 @@ set_tests_properties(scene_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS 
 # The joint list and sliders on the second instance of a scene, selected in the outliner.
 marionette_add_shell_test(scene_sliders_window ${CMAKE_CURRENT_SOURCE_DIR}/scene_sliders_window_test.sh)
 set_tests_properties(scene_sliders_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+# The Sculpt tool (strokes, add as corrective, undo, save) and `view --psd` in the real window.
+marionette_add_shell_test(sculpt_window ${CMAKE_CURRENT_SOURCE_DIR}/sculpt_window_test.sh)
+set_tests_properties(sculpt_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+# The Metrics panel's values against `marionette metrics --json`, in the real window.
+marionette_add_shell_test(metrics_window ${CMAKE_CURRENT_SOURCE_DIR}/metrics_window_test.sh)
+set_tests_properties(metrics_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
