@@ -21,6 +21,10 @@ marionette_add_gtest(io_tests
   ENVIRONMENT MARIONETTE_GLTF_EXPORTS=${gltf_exports}
   PROPERTIES ${exporter_properties})
 
+# Assimp's animations as clips: a hand-written Collada file (data/) and scenes built in memory.
+marionette_add_gtest(assimp_animation_tests SOURCES assimp_animation_test.cpp LIBS marionette_core assimp::assimp)
+target_compile_definitions(assimp_animation_tests PRIVATE MARIONETTE_IO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # The hand-made files on disk, for the shell tests and the validator.
 add_executable(write_test_gltf write_test_gltf.cpp test_gltf.cpp)
 target_link_libraries(write_test_gltf PRIVATE marionette_core nlohmann_json::nlohmann_json)
@@ -44,3 +48,7 @@ if(MARIONETTE_SANITIZE)
   set(texture_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # Mesa's llvmpipe, as in tests/render
 endif()
 marionette_add_shell_test(texture_cli ${CMAKE_CURRENT_SOURCE_DIR}/texture_cli_test.sh ENV ${texture_env})
+
+# Assimp's clips through joints, pose and render (--anim FILE.dae --clip C --time T).
+marionette_add_shell_test(assimp_animation_cli ${CMAKE_CURRENT_SOURCE_DIR}/assimp_animation_cli_test.sh
+  ENV IO_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data ${texture_env})

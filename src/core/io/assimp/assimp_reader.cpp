@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
+#include "core/io/assimp/assimp_animations.hpp"
 #include "core/io/assimp/assimp_axes.hpp"
 #include "core/io/format_registry.hpp"
 #include "core/io/image_file.hpp"
@@ -169,7 +170,13 @@ Asset readAssimp(const AssetSpec& spec) {
         path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType | aiProcess_ValidateDataStructure);
     if (!scene || !scene->mRootNode) throw InputError(path, 0, std::string("Assimp: ") + importer.GetErrorString());
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) throw InputError(path, 0, "Assimp: the scene is incomplete");
+    return readAssimpScene(*scene, spec);
+}
 
+Asset readAssimpScene(const aiScene& sceneRef, const AssetSpec& spec) {
+    const std::string& path = spec.model;
+    const aiScene* scene = &sceneRef;
+    if (!scene->mRootNode) throw InputError(path, 0, "the scene has no root node");
     Reader r{*scene, path, {}, {}, {}, {}, {}, {}};
     r.flatten();
     const int nodeCount = int(r.nodes.size());
@@ -363,54 +370,26 @@ Asset readAssimp(const AssetSpec& spec) {
                                  " vertices of skinned meshes have no weight; they follow the root joint rigidly");
     }
     if (!c->hasMesh()) c->weights = SkinWeights();
+
+    // Animations, on the joints by node name; the root's keys converted like its rest.
+    assimp::RootConversion rootConversion;
+    if (!mirrored && !axes.toGltf.matrix().isIdentity()) {
+        rootConversion.joint = 0;
+        rootConversion.linear = conversion;
+        rootConversion.rotation = axisRotation;
+        rootConversion.scale = unit;
+    }
+    auto jointOf = [&](const std::string& name) {
+        const auto found = r.byName.find(name);
+        return found == r.byName.end() ? assimp::kNoSuchNode : jointOfNode[std::size_t(found->second)];
+    };
+    std::vector<ClipPtr> clips = assimp::readAnimations(*scene, path, jointOf, rootConversion, format, r.warnings);
     c->warnings = r.warnings;
     validateCharacter(*c, path);
 
     Asset asset;
     asset.source = path;
-    // Animations: keys in ticks, brought to seconds; the root's keys converted like its rest.
-    for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
-        const aiAnimation& anim = *scene->mAnimations[a];
-        const double tps = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
-        auto clip = std::make_shared<Clip>();
-        clip->name = anim.mName.length ? anim.mName.C_Str() : "animation " + std::to_string(a);
-        clip->duration = float(anim.mDuration / tps);
-        for (unsigned ch = 0; ch < anim.mNumChannels; ++ch) {
-            const aiNodeAnim& na = *anim.mChannels[ch];
-            const auto found = r.byName.find(na.mNodeName.C_Str());
-            if (found == r.byName.end() || jointOfNode[std::size_t(found->second)] < 0) continue;
-            const int joint = jointOfNode[std::size_t(found->second)];
-            const bool convertRoot = joint == s.root() && !mirrored && !axes.toGltf.matrix().isIdentity();
-            JointTrack track;
-            track.joint = joint;
-            auto add = [&](auto& keys, double time, const auto& value) {
-                const float t = float(time / tps);
-                if (!keys.times.empty() && !(t > keys.times.back())) return;  // keys must increase
-                keys.times.push_back(t);
-                keys.values.push_back(value);
-                keys.interpolation.push_back(Interpolation::Linear);
-                clip->duration = std::max(clip->duration, t);
-            };
-            for (unsigned k = 0; k < na.mNumPositionKeys; ++k) {
-                const aiVector3D& v = na.mPositionKeys[k].mValue;
-                Vec3 t(v.x, v.y, v.z);
-                if (convertRoot) t = conversion * t;
-                add(track.translation, na.mPositionKeys[k].mTime, t);
-            }
-            for (unsigned k = 0; k < na.mNumRotationKeys; ++k) {
-                const aiQuaternion& q = na.mRotationKeys[k].mValue;
-                Quat rot = Quat(q.w, q.x, q.y, q.z).normalized();
-                if (convertRoot) rot = (axisRotation * rot).normalized();
-                add(track.rotation, na.mRotationKeys[k].mTime, rot);
-            }
-            for (unsigned k = 0; k < na.mNumScalingKeys; ++k) {
-                const aiVector3D& v = na.mScalingKeys[k].mValue;
-                add(track.scale, na.mScalingKeys[k].mTime, Vec3(Vec3(v.x, v.y, v.z) * (convertRoot ? unit : 1.0f)));
-            }
-            clip->tracks.push_back(std::move(track));
-        }
-        asset.clips.push_back(std::move(clip));
-    }
+    asset.clips = std::move(clips);
 
     auto& f = asset.facts;
     f.push_back("source: " + format + " read by Assimp " + std::to_string(aiGetVersionMajor()) + "." +

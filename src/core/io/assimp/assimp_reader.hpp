@@ -15,9 +15,16 @@
 
 #include "core/io/asset_spec.hpp"
 
+struct aiScene;
+
 namespace marionette {
 
 Asset readAssimp(const AssetSpec& spec);
+
+// The same from a scene already in memory (what readAssimp does once Assimp has read the
+// file): `spec.model` names the source in messages, and its extension says whose units
+// and axes these are. For tests that need a scene no exporter writes.
+Asset readAssimpScene(const aiScene& scene, const AssetSpec& spec);
 
 // The lower-case extensions (".fbx", ".dae", ...) Assimp reads and no other reader claims.
 std::vector<std::string> assimpExtensions();

@@ -2,6 +2,7 @@
 # Paths are relative to src/core. A new file here: one line.
 target_sources(marionette_core PRIVATE
   io/assimp/assimp_reader.cpp
+  io/assimp/assimp_animations.cpp
   io/assimp/assimp_axes.cpp
   io/assimp/assimp_format.cpp
 )
