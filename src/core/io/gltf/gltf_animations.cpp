@@ -120,6 +120,10 @@ std::vector<ClipPtr> readClips(const Document& doc, const Accessors& accessors, 
                 // Values are rotations; a CUBICSPLINE's tangents are derivatives and stay as they are.
                 for (std::size_t k = 0; k < q.size(); ++k) {
                     if (perKey == 3 && k % 3 != 1) continue;
+                    // Components near the float limit overflow the norm to infinity, and
+                    // normalizing would then give a zero quaternion: bring them to 1 first.
+                    const float largest = q[k].coeffs().cwiseAbs().maxCoeff();
+                    if (largest > 1.0f) q[k].coeffs() /= largest;
                     if (!(q[k].norm() > 1e-6f))
                         fail(doc.source, pointer("accessors", s.output), "rotation key " + std::to_string(k / perKey) + " is a zero quaternion");
                     q[k].normalize();
