@@ -14,8 +14,19 @@ namespace {
 // Keeps every image's bytes as they are in the file: decoding waits until a material
 // needs the image (gltf_materials.cpp), and a picture that stb cannot read is then a
 // warning about one texture, not a file that fails to load.
-bool keepEncoded(tinygltf::Image* image, const int, std::string*, std::string*, int, int, const unsigned char* bytes,
-                 int size, void*) {
+// tinygltf hands over an image's bufferView without checking that it lies inside its
+// buffer (found by fuzz_gltf: a heap overflow), so the bytes must be inside one of the
+// model's buffers, which tinygltf has read before the images.
+bool keepEncoded(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int, const unsigned char* bytes,
+                 int size, void* model) {
+    bool inside = size == 0;
+    for (const tinygltf::Buffer& b : static_cast<const tinygltf::Model*>(model)->buffers)
+        inside |= size > 0 && !b.data.empty() && bytes >= b.data.data() && bytes <= b.data.data() + b.data.size() &&
+                  std::size_t(size) <= std::size_t(b.data.data() + b.data.size() - bytes);
+    if (!inside) {
+        if (err) *err += "image " + std::to_string(index) + ": its bufferView reaches past the end of its buffer\n";
+        return false;
+    }
     image->image.assign(bytes, bytes + size);
     image->as_is = true;
     image->width = image->height = -1;
@@ -60,7 +71,7 @@ Document parseDocument(std::span<const std::uint8_t> bytes, const std::string& s
     doc.source = source;
     doc.binary = isGlb(bytes);
     tinygltf::TinyGLTF loader;
-    loader.SetImageLoader(keepEncoded, nullptr);
+    loader.SetImageLoader(keepEncoded, &doc.model);
     if (!allowExternalFiles) loader.SetFsCallbacks({noFileExists, sameName, noFileRead, noFileWrite, nullptr});
     std::string err, warn;
     const auto size = static_cast<unsigned int>(bytes.size());
