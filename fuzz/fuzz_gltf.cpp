@@ -58,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         written = encodeGltf(asset, {});
     } catch (const std::exception&) {
-        return 0;  // the writer refuses what glTF cannot hold (a key before time 0, spline keys, ...)
+        return 0;  // the writer refuses what glTF cannot hold (a key before time 0, ...)
     }
     try {
         const Asset back = parseGltf(written, "fuzz-written.glb", spec);
