@@ -176,8 +176,10 @@ void CharacterBuffers::useRestPositions(const Character& character, std::span<co
     }
     glBindVertexArray(0);
     variant.jointTexels(skinTransforms, texels_);
+    // New storage each frame, as for the CPU-skinned positions: no wait on a frame that still reads
+    // the old joints. (Writing into the old storage also crashed Mesa's no-op driver, bench --noop.)
     glBindBuffer(GL_TEXTURE_BUFFER, jointDataBuffer_);
-    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(texels_.size() * sizeof(float)), texels_.data());
+    glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(texels_.size() * sizeof(float)), texels_.data(), GL_STREAM_DRAW);
     glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
