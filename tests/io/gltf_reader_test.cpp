@@ -350,3 +350,20 @@ TEST(GltfReaderErrors, InMemoryParsingReadsNoFiles) {
     EXPECT_THROW(parseGltf({reinterpret_cast<const std::uint8_t*>(external.data()), external.size()}, "memory.gltf"),
                  InputError);
 }
+
+// Components within the float range whose float norm overflows (above about 1.8e19) are normalized
+// in double, not to a zero quaternion (the same overflow that fuzz_gltf found in rotation keys).
+TEST(GltfReader, AHugeNodeRotationIsNormalizedNotZeroed) {
+    testgltf::File f = testgltf::twoSkins();
+    f.json["nodes"][1]["rotation"] = {0.0, 0.0, 1e30, 1e30};  // 90 degrees about z; its float norm overflows
+    const Asset asset = load(f, "huge_rotation.gltf");
+    const Skeleton& s = asset.characters.at(0)->skeleton;
+    const Eigen::Quaternionf expected(Eigen::AngleAxisf(float(M_PI / 2), Eigen::Vector3f::UnitZ()));
+    const Eigen::Quaternionf& rest = s.joint(1).rest.rotation;
+    EXPECT_NEAR(rest.norm(), 1.0f, 1e-6f);  // a zero quaternion's angular distance to anything is 0
+    EXPECT_LT(rest.angularDistance(expected), 1e-6f);
+
+    testgltf::File zero = testgltf::twoSkins();
+    zero.json["nodes"][1]["rotation"] = {0.0, 0.0, 0.0, 0.0};
+    EXPECT_EQ(errorOf(zero), "/nodes/1/rotation: is a zero quaternion, not a rotation");
+}

@@ -91,9 +91,12 @@ NodeGraph readNodeGraph(const Document& doc, std::vector<std::string>& warnings)
         if (!node.rotation.empty()) {
             if (node.rotation.size() != 4 || !allFinite(node.rotation))
                 fail(doc.source, at + "/rotation", "needs 4 finite numbers (x, y, z, w)");
-            const Quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]), float(node.rotation[2]));
-            if (!(q.norm() > 1e-6f)) fail(doc.source, at + "/rotation", "is a zero quaternion, not a rotation");
-            t.rotation = q.normalized();
+            // Normalized in double: JSON numbers past the float range would overflow the norm.
+            const Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+            const double largest = q.coeffs().cwiseAbs().maxCoeff();
+            if (!(largest > 0.0) || !((q.coeffs() / largest).norm() * largest > 1e-6))
+                fail(doc.source, at + "/rotation", "is a zero quaternion, not a rotation");
+            t.rotation = Quat((q.coeffs() / largest).normalized().cast<float>());
         }
         if (!node.scale.empty()) {
             if (node.scale.size() != 3 || !allFinite(node.scale)) fail(doc.source, at + "/scale", "needs 3 finite numbers");
