@@ -60,3 +60,12 @@ set_tests_properties(sculpt_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS
 # The Metrics panel's values against `marionette metrics --json`, in the real window.
 marionette_add_shell_test(metrics_window ${CMAKE_CURRENT_SOURCE_DIR}/metrics_window_test.sh)
 set_tests_properties(metrics_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
+
+# Dropping files on the window, through XDND as a file manager does (xdnd_drop.cpp is the
+# drag source; xdotool cannot drag from outside under Xvfb). X11 comes with libegl-dev.
+find_package(X11 REQUIRED)
+add_executable(xdnd_drop xdnd_drop.cpp)
+target_link_libraries(xdnd_drop PRIVATE X11::X11)
+marionette_add_shell_test(drop_window ${CMAKE_CURRENT_SOURCE_DIR}/drop_window_test.sh
+  ENV XDND_DROP=$<TARGET_FILE:xdnd_drop>)
+set_tests_properties(drop_window PROPERTIES RUN_SERIAL TRUE TIMEOUT 600 LABELS window)
