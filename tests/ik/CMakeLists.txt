@@ -8,11 +8,7 @@ marionette_add_gtest(ik_tests
 
 # Picking against rendered pixels, under CPU and GPU skinning (offscreen EGL).
 if(MARIONETTE_GUI)
-  set(ik_render_env "")
-  if(MARIONETTE_SANITIZE)
-    set(ik_render_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # Mesa's, as in tests/render
-  endif()
-  marionette_add_gtest(ik_render_tests SOURCES picking_render_test.cpp LIBS marionette_render ENVIRONMENT ${ik_render_env})
+  marionette_add_gtest(ik_render_tests SOURCES picking_render_test.cpp LIBS marionette_render)
 endif()
 
 # No solver allocates per call: its own binary, which replaces the global operator new.

@@ -50,12 +50,8 @@ marionette_add_shell_test(gltf_validator ${CMAKE_CURRENT_SOURCE_DIR}/gltf_valida
 set_tests_properties(gltf_validator PROPERTIES FIXTURES_REQUIRED gltf_exports)
 
 # Textures through `render`: --texture IMG, --no-textures, a glb's own texture (real pixels).
-set(texture_env "")
-if(MARIONETTE_SANITIZE)
-  set(texture_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # Mesa's llvmpipe, as in tests/render
-endif()
-marionette_add_shell_test(texture_cli ${CMAKE_CURRENT_SOURCE_DIR}/texture_cli_test.sh ENV ${texture_env})
+marionette_add_shell_test(texture_cli ${CMAKE_CURRENT_SOURCE_DIR}/texture_cli_test.sh)
 
 # Assimp's clips through joints, pose and render (--anim FILE.dae --clip C --time T).
 marionette_add_shell_test(assimp_animation_cli ${CMAKE_CURRENT_SOURCE_DIR}/assimp_animation_cli_test.sh
-  ENV IO_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data ${texture_env})
+  ENV IO_TEST_DATA=${CMAKE_CURRENT_SOURCE_DIR}/data)

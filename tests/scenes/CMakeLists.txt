@@ -7,11 +7,7 @@ marionette_add_gtest(scene_tests
   LIBS marionette_core)
 
 if(MARIONETTE_GUI)
-  set(scene_render_env "")
-  if(MARIONETTE_SANITIZE)
-    set(scene_render_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")  # as tests/render: Mesa's own leaks
-  endif()
-  marionette_add_gtest(scene_render_tests SOURCES scene_render_test.cpp LIBS marionette_render ENVIRONMENT ${scene_render_env})
+  marionette_add_gtest(scene_render_tests SOURCES scene_render_test.cpp LIBS marionette_render)
   # The viewer's Scene tool through the Tool interface (no window).
   marionette_add_gtest(scene_tool_tests SOURCES scene_tool_test.cpp LIBS marionette_app)
   # `render S.scene`, `render M1 M2`, the floor switches and bad scenes, end to end.
