@@ -91,7 +91,7 @@ NodeGraph readNodeGraph(const Document& doc, std::vector<std::string>& warnings)
         if (!node.rotation.empty()) {
             if (node.rotation.size() != 4 || !allFinite(node.rotation))
                 fail(doc.source, at + "/rotation", "needs 4 finite numbers (x, y, z, w)");
-            // Normalized in double: JSON numbers past the float range would overflow the norm.
+            // Normalized in double: components above about 1.8e19 (finite floats) overflow a float norm.
             const Eigen::Quaterniond q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
             const double largest = q.coeffs().cwiseAbs().maxCoeff();
             if (!(largest > 0.0) || !((q.coeffs() / largest).norm() * largest > 1e-6))
