@@ -57,6 +57,24 @@ inline Pose turned(const Pose& pose, const std::vector<int>& joints, std::mt1993
     return out;
 }
 
+// A randomChain's reach: the sum of its bones, the distance of its tip when it is straight.
+inline float chainReach(const Skeleton& chain) {
+    float reach = 0;
+    for (int j = 1; j < chain.size(); ++j) reach += chain.joint(j).rest.translation.norm();
+    return reach;
+}
+
+// One goal for a randomChain's tip that moves every joint below the root, solved to 1e-4 of
+// the chain's reach; the caller sets the target.
+inline IkProblem tipProblem(const Skeleton& chain) {
+    IkProblem problem;
+    problem.settings.chainLength = chain.size() - 1;
+    problem.settings.tolerance = 1e-4f * chainReach(chain);
+    problem.goals.push_back({});
+    problem.goals[0].effector = chain.size() - 1;
+    return problem;
+}
+
 inline AffineList worldOf(const Skeleton& s, const Pose& pose) {
     AffineList w;
     forwardKinematics(s, pose, w);

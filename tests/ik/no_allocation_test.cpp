@@ -82,14 +82,9 @@ TEST(IkAllocations, NorNearFullExtension) {
     // an easy target does not: that scratch space must be ready too.
     std::mt19937 rng(5);
     const Skeleton s = iktest::randomChain(6, rng);
-    float reach = 0;
-    for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+    const float reach = iktest::chainReach(s);
     for (const char* id : {"ccd", "fabrik"}) {
-        IkProblem problem;
-        problem.settings.chainLength = 5;
-        problem.settings.tolerance = 1e-4f * reach;
-        problem.goals.push_back({});
-        problem.goals[0].effector = 5;
+        IkProblem problem = iktest::tipProblem(s);
         const std::unique_ptr<IkSolver> solver = findIkSolver(id)->make();
         Pose pose = Pose::rest(s);
         AffineList world = iktest::worldOf(s, pose);

@@ -158,8 +158,7 @@ TEST(IkSolvers, CcdAndFabrikReachTargetsNearFullExtensionInAFewSweeps) {
     std::mt19937 rng(11);
     for (int trial = 0; trial < 4; ++trial) {
         const Skeleton s = randomChain(6, rng);
-        float reach = 0;
-        for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+        const float reach = chainReach(s);
         const Pose start = turned(Pose::rest(s), {0, 1, 2, 3, 4}, rng, 0.8f);
         std::uniform_real_distribution<float> fraction(0.97f, 0.995f);
         for (const char* id : {"ccd", "fabrik"}) {
@@ -167,11 +166,7 @@ TEST(IkSolvers, CcdAndFabrikReachTargetsNearFullExtensionInAFewSweeps) {
             const int targets = 24;
             std::mt19937 pick(trial);
             for (int k = 0; k < targets; ++k) {
-                IkProblem problem;
-                problem.settings.chainLength = 5;
-                problem.settings.tolerance = 1e-4f * reach;
-                problem.goals.push_back({});
-                problem.goals[0].effector = 5;
+                IkProblem problem = tipProblem(s);
                 problem.goals[0].target = fraction(pick) * reach * randomTurn(pick, 3.14f).toRotationMatrix().col(0);
                 Pose pose = start;
                 const IkReport r = solveWith(*findIkSolver(id), s, problem, pose);
@@ -489,14 +484,9 @@ TEST(IkSolvers, ADragNearFullExtensionStaysContinuousForCcdAndFabrik) {
     std::mt19937 rng(21);
     std::srand(21);  // randomChain's rest rotations come from Eigen's UnitRandom (std::rand)
     const Skeleton s = randomChain(6, rng);
-    float reach = 0;
-    for (int j = 1; j < 6; ++j) reach += s.joint(j).rest.translation.norm();
+    const float reach = chainReach(s);
     for (const char* id : {"ccd", "fabrik"}) {
-        IkProblem problem;
-        problem.settings.chainLength = 5;
-        problem.settings.tolerance = 1e-4f * reach;
-        problem.goals.push_back({});
-        problem.goals[0].effector = 5;
+        IkProblem problem = tipProblem(s);
         Pose pose = Pose::rest(s);
         const int steps = 400;
         const float radius = 0.98f * reach, step = 2 * 3.14159265f * radius / steps;
