@@ -8,13 +8,7 @@ needs_course_data
 "$M" meshik --help | grep -q -- "--example-poses" && ok || bad "meshik --help"
 
 # Model1 posed twice (the examples) and halfway (where the handles come from).
-pose() {  # FILE T: Model1's stride pose scaled by T
-  awk -v t="$2" 'BEGIN { for (j = 0; j < 18; j++) { x = y = z = 0
-      if (j == 5) x = -0.8 * t; if (j == 6) x = 0.9 * t; if (j == 9) x = 0.5 * t
-      if (j == 13) z = -0.9 * t; if (j == 14) y = -0.8 * t; if (j == 16) z = 0.9 * t
-      print x, y, z } }' >"$1"
-}
-pose "$tmp/rest.pose" 0; pose "$tmp/stride.pose" 1; pose "$tmp/half.pose" 0.5
+source "$(dirname "$0")/stride_poses.sh"
 for p in rest stride half; do "$M" pose "$C/Model1" --pose "$tmp/$p.pose" -o "$tmp/$p.obj" || bad "pose $p"; done
 # v lines only, 1-based line = vertex + 1
 grep '^v ' "$tmp/half.obj" >"$tmp/half.v"; grep '^v ' "$tmp/rest.obj" >"$tmp/rest.v"

@@ -10,13 +10,7 @@ BVH="$(dirname "$0")/../anim/data/walk.bvh"
 "$M" meshik --help | grep -q -- "--example-times" && ok || bad "meshik --help has no --example-times"
 
 # Model1 at the rest and in a stride (the examples) and halfway (where the handles come from)
-pose() {  # FILE T: Model1's stride pose scaled by T
-  awk -v t="$2" 'BEGIN { for (j = 0; j < 18; j++) { x = y = z = 0
-      if (j == 5) x = -0.8 * t; if (j == 6) x = 0.9 * t; if (j == 9) x = 0.5 * t
-      if (j == 13) z = -0.9 * t; if (j == 14) y = -0.8 * t; if (j == 16) z = 0.9 * t
-      print x, y, z } }' >"$1"
-}
-pose "$tmp/rest.pose" 0; pose "$tmp/stride.pose" 1; pose "$tmp/half.pose" 0.5
+source "$(dirname "$0")/stride_poses.sh"
 { echo "# stride"; echo "key 0"; cat "$tmp/rest.pose"; echo "key 1.5"; cat "$tmp/stride.pose"; } >"$tmp/stride.keys"
 "$M" pose "$C/Model1" --pose "$tmp/half.pose" -o "$tmp/half.obj" || bad "pose half"
 for v in 3057 8425 1279 9310 379; do grep '^v ' "$tmp/half.obj" | awk -v v="$v" 'NR == v + 1 { print v, $2, $3, $4 }'; done >"$tmp/h.txt"
