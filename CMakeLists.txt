@@ -18,6 +18,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(MARIONETTE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The sanitizers' reports need file:line, not variables: line tables only (instead of
+  # RelWithDebInfo's full -g) compile and link the whole suite noticeably faster in CI.
+  add_compile_options($<$<CXX_COMPILER_ID:Clang>:-gline-tables-only> $<$<CXX_COMPILER_ID:GNU>:-g1>)
 endif()
 if(MARIONETTE_FUZZ)
   # Coverage feedback for libFuzzer from every library the fuzz targets (fuzz/) link.
