@@ -3,6 +3,7 @@
 #include <immintrin.h>
 
 #include "core/skinning/kernels/kernel_body.inl"
+#include "core/skinning/kernels/cor_kernel_body.inl"
 
 namespace {
 

@@ -4,6 +4,7 @@
 #include <emmintrin.h>
 
 #include "core/skinning/kernels/kernel_body.inl"
+#include "core/skinning/kernels/cor_kernel_body.inl"
 
 namespace {
 
