@@ -1,6 +1,7 @@
 #include "core/skinning/fast_skinning.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -49,12 +50,28 @@ BlockKernel kernelFor(SimdLevel level) {
     }
 }
 
+// CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
+int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
+
+// Row kCorRows + j, entry h: q_j . q_h, summed in the order the kernel's row path sums its
+// hemisphere test, so both paths flip the same weights.
+void fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
+    const auto at = [&](int row, int j) -> float& { return table[static_cast<std::size_t>(row) * stride + j]; };
+    for (int j = 0; j < corHemisphereRows(joints); ++j)
+        for (int h = 0; h < joints; ++h)
+            at(kCorRows + j, h) = std::fma(at(kLbsRows, j), at(kLbsRows, h),
+                                           std::fma(at(kLbsRows + 1, j), at(kLbsRows + 1, h),
+                                                    std::fma(at(kLbsRows + 2, j), at(kLbsRows + 2, h),
+                                                             at(kLbsRows + 3, j) * at(kLbsRows + 3, h))));
+}
+
 // One row per transform element, one entry per joint, zero-padded.
 void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<float>& table, int& stride) {
     const int joints = static_cast<int>(m.size());
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
-    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : blend == BlendKind::DualQuaternion ? kDqsRows : kCorRows;
+    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : blend == BlendKind::DualQuaternion ? kDqsRows
+                                                                  : kCorRows + corHemisphereRows(joints);
     table.assign(static_cast<std::size_t>(rows) * stride, 0.0f);
     for (int j = 0; j < joints; ++j) {
         if (blend != BlendKind::DualQuaternion) {
@@ -74,6 +91,7 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
             for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
         }
     }
+    if (blend == BlendKind::CenterOfRotation) fillCorHemisphereRows(joints, stride, table);
 }
 
 // Blocks per thread below which waking another thread costs more than it saves.
@@ -109,7 +127,9 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.blockRow = packed.blockRows().data();
     a.joints = packed.joints().data();
     a.weights = packed.weights().data();
-    if (blend == BlendKind::LinearBlend && !packed.paletteJoints().empty()) {
+    const bool palettes = blend == BlendKind::LinearBlend ||
+                          (blend == BlendKind::CenterOfRotation && corHemisphereRows(static_cast<int>(skinTransforms.size())) > 0);
+    if (palettes && !packed.paletteJoints().empty()) {
         a.paletteRow = packed.paletteRows().data();
         a.paletteJoints = packed.paletteJoints().data();
         a.paletteWeights = packed.paletteWeights().data();

@@ -21,10 +21,16 @@ inline constexpr int kBlock = 16;
 //   LBS: 12 rows, the 3x4 matrix M_j = T_j * B_j^-1 column by column
 //        (m00 m10 m20, m01 m11 m21, m02 m12 m22, t0 t1 t2);
 //   DQS: 8 rows, the unit dual quaternion (real w x y z, dual w x y z);
-//   CoR: 16 rows, LBS's 12 and then the unit quaternion of M_j's rotation (w x y z).
+//   CoR: 16 rows, LBS's 12 and then the unit quaternion of M_j's rotation (w x y z);
+//        then, for skeletons of up to kCorPaletteJoints joints, one hemisphere row per
+//        joint: row kCorRows + j, entry h = q_j . q_h, whose sign is the one CoR's blend
+//        gives joint j's weight in a vertex whose heaviest joint is h. With those rows CoR
+//        reads the blocks' palettes as LBS does; beyond that size (a J x J table each frame)
+//        it reads the rows.
 inline constexpr int kLbsRows = 12;
 inline constexpr int kDqsRows = 8;
 inline constexpr int kCorRows = 16;
+inline constexpr int kCorPaletteJoints = 128;
 
 enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion, CenterOfRotation };
 
@@ -35,7 +41,7 @@ struct KernelArgs {
     const std::uint32_t* blockRow = nullptr;
     const std::int32_t* joints = nullptr;
     const float* weights = nullptr;
-    // LBS only, where a block has one: its dense palette (packed_skin.hpp). Block b's palette
+    // LBS (and CoR, see kCorPaletteJoints), where a block has one: its dense palette (packed_skin.hpp). Block b's palette
     // is entries [paletteRow[b], paletteRow[b+1]) of paletteJoints and, kBlock lane weights
     // an entry, of paletteWeights; an empty range means the rows above. nullptr: rows only.
     const std::uint32_t* paletteRow = nullptr;
