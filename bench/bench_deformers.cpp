@@ -16,6 +16,7 @@
 #include "core/pose/forward_kinematics.hpp"
 #include "core/psd/pose_space_deformer.hpp"
 #include "core/skinning/cor_centers.hpp"
+#include "core/skinning/packed_skin.hpp"
 #include "core/skinning/skinning_method.hpp"
 #include "core/skinning/tube_rig.hpp"
 
@@ -78,6 +79,9 @@ void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(positions.size()));
+    // The share of blocks with a palette, which LBS and CoR read instead of their rows.
+    const auto packed = packedSkin(*c);
+    state.counters["palette_blocks"] = double(packed->paletteBlockCount()) / packed->blockCount();
 }
 
 // CoR's precomputation on Model1 (13,336 vertices), timed from nothing each time.

@@ -1,5 +1,6 @@
 // The CoR skinning kernel, written once over a SIMD lane set S like the kernels in
-// kernel_body.inl (whose header comment says what S and the fetch policy F provide).
+// kernel_body.inl (whose header comment says what S and the fetch policy F provide; CoR
+// also uses S::twiceReciprocalOrZero(x) = x > 0 ? 2/x : 0).
 // Included only by the kernels_<isa>.cpp files, after kernel_body.inl, which declares
 // centerOfRotationBlocks for its dispatcher. Its own file so that CoR's kernel and LBS's
 // can be tuned apart.
@@ -64,10 +65,9 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
                 }
             }
             // The blended quaternion's rotation as a 3x3, normalization folded in
-            // (k = 2 / |q|^2): 30 operations once, then 9 FMAs per vector, where a
-            // quaternion rotation costs 18 per vector and the normalization 8 more.
-            const V inv = S::invSqrtOrZero(S::fma(q[0], q[0], S::fma(q[1], q[1], S::fma(q[2], q[2], S::mul(q[3], q[3])))));
-            const V k = S::mul(S::set1(2.0f), S::mul(inv, inv));
+            // (k = 2 / |q|^2, one division and no square root): 30 operations once, then 9
+            // FMAs per vector, where a quaternion rotation costs 18 per vector.
+            const V k = S::twiceReciprocalOrZero(S::fma(q[0], q[0], S::fma(q[1], q[1], S::fma(q[2], q[2], S::mul(q[3], q[3])))));
             const V kx = S::mul(k, q[1]), ky = S::mul(k, q[2]), kz = S::mul(k, q[3]);
             const V xx = S::mul(q[1], kx), yy = S::mul(q[2], ky), zz = S::mul(q[3], kz);
             const V xy = S::mul(q[1], ky), xz = S::mul(q[1], kz), yz = S::mul(q[2], kz);

@@ -27,6 +27,10 @@ struct Avx2 {
         const V positive = _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_GT_OQ);
         return _mm256_and_ps(positive, _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(x)));
     }
+    static V twiceReciprocalOrZero(V x) {
+        const V positive = _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_GT_OQ);
+        return _mm256_and_ps(positive, _mm256_div_ps(_mm256_set1_ps(2.0f), x));
+    }
     static void store3(float* out, int n, V x, V y, V z) {
         alignas(32) float lanes[3][8];
         _mm256_store_ps(lanes[0], x);

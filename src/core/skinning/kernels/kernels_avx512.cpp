@@ -28,6 +28,10 @@ struct Avx512 {
         const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
         return _mm512_maskz_div_ps(positive, _mm512_set1_ps(1.0f), _mm512_sqrt_ps(x));
     }
+    static V twiceReciprocalOrZero(V x) {
+        const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
+        return _mm512_maskz_div_ps(positive, _mm512_set1_ps(2.0f), x);
+    }
     // Interleaves 16 lanes of x, y, z into 48 floats with two permutes per register:
     // x and y lanes first, then z lanes over them.
     static void store3(float* out, int n, V x, V y, V z) {

@@ -26,6 +26,10 @@ struct Sse2 {
         const V positive = _mm_cmpgt_ps(x, _mm_setzero_ps());
         return _mm_and_ps(positive, _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(x)));
     }
+    static V twiceReciprocalOrZero(V x) {
+        const V positive = _mm_cmpgt_ps(x, _mm_setzero_ps());
+        return _mm_and_ps(positive, _mm_div_ps(_mm_set1_ps(2.0f), x));
+    }
     static void store3(float* out, int n, V x, V y, V z) {
         alignas(16) float lanes[3][4];
         _mm_store_ps(lanes[0], x);
