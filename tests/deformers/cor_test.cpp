@@ -76,7 +76,14 @@ CharacterPtr tangledBlob() {
     for (int v = 0; v < c->mesh.vertexCount(); ++v) {
         std::vector<std::pair<std::uint32_t, float>> row;
         const int count = 1 + int(rng() % 4);
-        for (int k = 0; k < count; ++k) row.emplace_back(std::uint32_t(rng() % 6), 0.1f + float(rng() % 100) / 100.0f);
+        for (int k = 0; k < count; ++k) {
+            // Two statements: the order in which a call's arguments are evaluated is
+            // unspecified (gcc goes right to left, clang left to right), and with both
+            // drawn in one call each compiler tested other weights.
+            const auto joint = std::uint32_t(rng() % 6);
+            const float weight = 0.1f + float(rng() % 100) / 100.0f;
+            row.emplace_back(joint, weight);
+        }
         std::sort(row.begin(), row.end());
         row.erase(std::unique(row.begin(), row.end(), [](auto& a, auto& b) { return a.first == b.first; }), row.end());
         c->weights.addRow(row);
@@ -85,8 +92,13 @@ CharacterPtr tangledBlob() {
     return c;
 }
 
-void expectCentersMatchBruteForce(const Character& c, int joints) {
-    const CorCenters fast = computeCorCenters(c.mesh, c.weights);
+// The fast precomputation against the formula: with weightBins = 0 it sums the formula's
+// terms exactly, so only float rounding separates them (1e-5 of the size); `bins` > 0
+// merges nearby weights, an approximation with its own, larger tolerance.
+void expectCentersMatchBruteForce(const Character& c, int joints, int bins = 0, double tolerance = 1e-5) {
+    CorOptions options;
+    options.weightBins = bins;
+    const CorCenters fast = computeCorCenters(c.mesh, c.weights, options);
     const auto slow = bruteForceCenters(c.mesh, c.weights, joints);
     ASSERT_EQ(fast.centers.size(), slow.size());
     const double size = 2.0 * boundsOf(c.mesh.positions).radius();
@@ -96,7 +108,7 @@ void expectCentersMatchBruteForce(const Character& c, int joints) {
             EXPECT_TRUE(fast.fallback[v]) << v;
             EXPECT_EQ(fast.centers[v], c.mesh.positions[v]) << "a fallback's center is the vertex itself";
         } else if (!fast.fallback[v]) {
-            EXPECT_LE((fast.centers[v].cast<double>() - *slow[v]).norm(), 1e-5 * size) << v;
+            EXPECT_LE((fast.centers[v].cast<double>() - *slow[v]).norm(), tolerance * size) << v;
         }
         fallbacks += fast.fallback[v];
     }
@@ -176,6 +188,21 @@ TEST(CorCenters, MatchTheFormulaOnATubeRig) {
 }
 
 TEST(CorCenters, MatchTheFormulaWithTangledWeights) { expectCentersMatchBruteForce(*tangledBlob(), 6); }
+
+TEST(CorCenters, MergedWeightsErrToSecondOrderInTheCellWidth) {
+    // Entries of a cell are merged at their abA-weighted mean weights, so the first-order
+    // term of each Gaussian's expansion cancels and the error is second order in the cell
+    // width h = 1 / bins against sigma: measured 0.14 to 0.4 of 0.1 (h / sigma)^2 of the
+    // size at 16 to 128 bins on this blob (1.6e-4 at the default 128, which the formula's
+    // 1e-5 would refuse). Merging at the cells' corners instead errs to first order
+    // (5e-3 of the size at 128) and fails.
+    const CharacterPtr blob = tangledBlob();
+    const float sigma = CorOptions{}.sigma;
+    for (int bins : {32, CorOptions{}.weightBins}) {
+        const double h = 1.0 / bins;
+        expectCentersMatchBruteForce(*blob, 6, bins, 0.1 * (h / sigma) * (h / sigma));
+    }
+}
 
 TEST(CorCenters, BlendedVerticesTurnAboutTheBoneAxis) {
     // A tube's ring shares its weights with the whole ring: its center lies on the tube's
