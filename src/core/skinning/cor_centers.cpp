@@ -59,6 +59,9 @@ inline float expNegative(float t) {
     return e * static_cast<float>(t < 60.0f);  // a multiply, not a branch: it vectorizes
 }
 
+// sumPair's vector width: 16 floats, one AVX-512 register (two AVX2, four SSE).
+constexpr int kPairLanes = 16;
+
 // One joint pair's triangle entries (structure of arrays over all pairs, pair by pair).
 struct PairEntries {
     std::vector<std::uint64_t> keys;      // pair key j * joints + k (j < k), sorted
@@ -141,23 +144,36 @@ PairEntries buildPairEntries(const Mesh& mesh, const SkinWeights& w, std::uint64
         for (Entry& e : entries) e.key /= cells;  // back to the pair alone
     std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
 
+    // Each pair's entries start at a multiple of kPairLanes and are padded with zeros (abA
+    // = 0: they add nothing) to one, so that sumPair runs whole vectors only: a pair has
+    // a few dozen entries after merging, and a scalar remainder loop and a horizontal sum
+    // per pair cost as much as its vector body.
     PairEntries out;
     const std::size_t n = entries.size();
-    for (auto* v : {&out.a, &out.b, &out.abA, &out.cx, &out.cy, &out.cz}) v->resize(n);
+    std::size_t padded = 0;
+    for (std::size_t e = 0; e < n; ++e) {
+        if (e == 0 || entries[e].key != entries[e - 1].key) padded = (padded + kPairLanes - 1) / kPairLanes * kPairLanes;
+        ++padded;
+    }
+    padded = (padded + kPairLanes - 1) / kPairLanes * kPairLanes;
+    for (auto* v : {&out.a, &out.b, &out.abA, &out.cx, &out.cy, &out.cz}) v->assign(padded, 0.0f);
+    std::size_t at = 0;
     for (std::size_t e = 0; e < n; ++e) {
         const Entry& en = entries[e];
         if (e == 0 || en.key != entries[e - 1].key) {
+            at = (at + kPairLanes - 1) / kPairLanes * kPairLanes;
             out.keys.push_back(en.key);
-            out.offsets.push_back(static_cast<std::uint32_t>(e));
+            out.offsets.push_back(static_cast<std::uint32_t>(at));
         }
-        out.a[e] = float(en.a / en.abA);  // the abA-weighted means (a single entry's own weights)
-        out.b[e] = float(en.b / en.abA);
-        out.abA[e] = float(en.abA);
-        out.cx[e] = float(en.moment.x());
-        out.cy[e] = float(en.moment.y());
-        out.cz[e] = float(en.moment.z());
+        out.a[at] = float(en.a / en.abA);  // the abA-weighted means (a single entry's own weights)
+        out.b[at] = float(en.b / en.abA);
+        out.abA[at] = float(en.abA);
+        out.cx[at] = float(en.moment.x());
+        out.cy[at] = float(en.moment.y());
+        out.cz[at] = float(en.moment.z());
+        ++at;
     }
-    out.offsets.push_back(static_cast<std::uint32_t>(n));
+    out.offsets.push_back(static_cast<std::uint32_t>((at + kPairLanes - 1) / kPairLanes * kPairLanes));
     out.bound.assign(out.keys.size(), 0.0);
     for (std::size_t p = 0; p < out.keys.size(); ++p)
         for (std::uint32_t e = out.offsets[p]; e < out.offsets[p + 1]; ++e) out.bound[p] += out.abA[e];
@@ -174,23 +190,28 @@ struct PairSums {
 };
 __attribute__((always_inline)) inline PairSums sumPair(const PairEntries& pe, std::uint32_t e0, std::uint32_t e1,
                                                         float x, float y, float invSigma2) {
-    float d = 0, sx = 0, sy = 0, sz = 0;
-    const float* a = pe.a.data();
-    const float* b = pe.b.data();
-    const float* abA = pe.abA.data();
-    const float* cx = pe.cx.data();
-    const float* cy = pe.cy.data();
-    const float* cz = pe.cz.data();
-#pragma omp simd reduction(+ : d, sx, sy, sz)
-    for (std::uint32_t e = e0; e < e1; ++e) {
-        const float u = x * b[e] - y * a[e];
-        const float g = expNegative(u * u * invSigma2);
-        d += g * abA[e];
-        sx += g * cx[e];
-        sy += g * cy[e];
-        sz += g * cz[e];
+    // [e0, e1) is whole groups of kPairLanes (buildPairEntries pads it): one accumulator
+    // per lane, summed once at the end.
+    float d[kPairLanes] = {}, sx[kPairLanes] = {}, sy[kPairLanes] = {}, sz[kPairLanes] = {};
+    for (std::uint32_t e = e0; e < e1; e += kPairLanes) {
+        const float* a = pe.a.data() + e;
+        const float* b = pe.b.data() + e;
+        const float* abA = pe.abA.data() + e;
+        const float* cx = pe.cx.data() + e;
+        const float* cy = pe.cy.data() + e;
+        const float* cz = pe.cz.data() + e;
+        for (int l = 0; l < kPairLanes; ++l) {
+            const float u = x * b[l] - y * a[l];
+            const float g = expNegative(u * u * invSigma2);
+            d[l] += g * abA[l];
+            sx[l] += g * cx[l];
+            sy[l] += g * cy[l];
+            sz[l] += g * cz[l];
+        }
     }
-    return {d, sx, sy, sz};
+    PairSums s;
+    for (int l = 0; l < kPairLanes; ++l) s.den += d[l], s.x += sx[l], s.y += sy[l], s.z += sz[l];
+    return s;
 }
 
 using SumPair = PairSums (*)(const PairEntries&, std::uint32_t, std::uint32_t, float, float, float);
