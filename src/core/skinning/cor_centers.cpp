@@ -145,9 +145,10 @@ PairEntries buildPairEntries(const Mesh& mesh, const SkinWeights& w, std::uint64
     std::stable_sort(entries.begin(), entries.end(), [](const Entry& x, const Entry& y) { return x.key < y.key; });
 
     // Each pair's entries start at a multiple of kPairLanes and are padded with zeros (abA
-    // = 0: they add nothing) to one, so that sumPair runs whole vectors only: a pair has
-    // a few dozen entries after merging, and a scalar remainder loop and a horizontal sum
-    // per pair cost as much as its vector body.
+    // = 0: they add nothing) to one, so that sumPair runs whole vectors only, a loop the
+    // compiler turns into the vector body alone. (An `omp simd` loop over the bare range
+    // left much scalar work around its body: loads and lane inserts were the hot spots of
+    // its profile, and Model1's precomputation took 3x the time.)
     PairEntries out;
     const std::size_t n = entries.size();
     std::size_t padded = 0;
