@@ -1,7 +1,6 @@
 #include "core/skinning/fast_skinning.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -53,16 +52,21 @@ BlockKernel kernelFor(SimdLevel level) {
 // CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
 int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
 
-// Row kCorRows + j, entry h: q_j . q_h, summed in the order the kernel's row path sums its
-// hemisphere test, so both paths flip the same weights.
+// Row kCorRows + j, entry h: q_j . q_h. Plain products and sums (std::fma would be a
+// library call in this file, built for the x86-64 baseline), in a loop over h that the
+// compiler can vectorize: J^2 dot products a frame (324 for an 18-joint rig). The
+// kernel's row path sums its own dot with FMAs, so the two may round a dot of about 1e-7
+// differently: a vertex whose joints are that close to antipodal may take either sign, as
+// the blend is discontinuous there anyway.
 void fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
-    const auto at = [&](int row, int j) -> float& { return table[static_cast<std::size_t>(row) * stride + j]; };
-    for (int j = 0; j < corHemisphereRows(joints); ++j)
-        for (int h = 0; h < joints; ++h)
-            at(kCorRows + j, h) = std::fma(at(kLbsRows, j), at(kLbsRows, h),
-                                           std::fma(at(kLbsRows + 1, j), at(kLbsRows + 1, h),
-                                                    std::fma(at(kLbsRows + 2, j), at(kLbsRows + 2, h),
-                                                             at(kLbsRows + 3, j) * at(kLbsRows + 3, h))));
+    const float* w = table.data() + static_cast<std::size_t>(kLbsRows) * stride;
+    const float* x = w + stride;
+    const float* y = x + stride;
+    const float* z = y + stride;
+    for (int j = 0; j < corHemisphereRows(joints); ++j) {
+        float* row = table.data() + static_cast<std::size_t>(kCorRows + j) * stride;
+        for (int h = 0; h < joints; ++h) row[h] = w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h];
+    }
 }
 
 // One row per transform element, one entry per joint, zero-padded.
