@@ -49,12 +49,33 @@ BlockKernel kernelFor(SimdLevel level) {
     }
 }
 
+// CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
+int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
+
+// Row kCorRows + j, entry h: q_j . q_h. Plain products and sums (std::fma would be a
+// library call in this file, built for the x86-64 baseline), in a loop over h that the
+// compiler can vectorize: J^2 dot products a frame (324 for an 18-joint rig). The
+// kernel's row path sums its own dot with FMAs, so the two may round a dot of about 1e-7
+// differently: a vertex whose joints are that close to antipodal may take either sign, as
+// the blend is discontinuous there anyway.
+void fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
+    const float* w = table.data() + static_cast<std::size_t>(kLbsRows) * stride;
+    const float* x = w + stride;
+    const float* y = x + stride;
+    const float* z = y + stride;
+    for (int j = 0; j < corHemisphereRows(joints); ++j) {
+        float* row = table.data() + static_cast<std::size_t>(kCorRows + j) * stride;
+        for (int h = 0; h < joints; ++h) row[h] = w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h];
+    }
+}
+
 // One row per transform element, one entry per joint, zero-padded.
 void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<float>& table, int& stride) {
     const int joints = static_cast<int>(m.size());
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
-    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : blend == BlendKind::DualQuaternion ? kDqsRows : kCorRows;
+    const int rows = blend == BlendKind::LinearBlend ? kLbsRows : blend == BlendKind::DualQuaternion ? kDqsRows
+                                                                  : kCorRows + corHemisphereRows(joints);
     table.assign(static_cast<std::size_t>(rows) * stride, 0.0f);
     for (int j = 0; j < joints; ++j) {
         if (blend != BlendKind::DualQuaternion) {
@@ -74,6 +95,7 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
             for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
         }
     }
+    if (blend == BlendKind::CenterOfRotation) fillCorHemisphereRows(joints, stride, table);
 }
 
 // Blocks per thread below which waking another thread costs more than it saves.
@@ -109,7 +131,9 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.blockRow = packed.blockRows().data();
     a.joints = packed.joints().data();
     a.weights = packed.weights().data();
-    if (blend == BlendKind::LinearBlend && !packed.paletteJoints().empty()) {
+    const bool palettes = blend == BlendKind::LinearBlend ||
+                          (blend == BlendKind::CenterOfRotation && corHemisphereRows(static_cast<int>(skinTransforms.size())) > 0);
+    if (palettes && !packed.paletteJoints().empty()) {
         a.paletteRow = packed.paletteRows().data();
         a.paletteJoints = packed.paletteJoints().data();
         a.paletteWeights = packed.paletteWeights().data();

@@ -3,6 +3,7 @@
 #include <immintrin.h>
 
 #include "core/skinning/kernels/kernel_body.inl"
+#include "core/skinning/kernels/cor_kernel_body.inl"
 
 namespace {
 
@@ -26,6 +27,10 @@ struct Avx512 {
     static V invSqrtOrZero(V x) {
         const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
         return _mm512_maskz_div_ps(positive, _mm512_set1_ps(1.0f), _mm512_sqrt_ps(x));
+    }
+    static V twiceReciprocalOrZero(V x) {
+        const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
+        return _mm512_maskz_div_ps(positive, _mm512_set1_ps(2.0f), x);
     }
     // Interleaves 16 lanes of x, y, z into 48 floats with two permutes per register:
     // x and y lanes first, then z lanes over them.
