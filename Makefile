@@ -45,10 +45,7 @@ $(ASAN_BUILD)/build.ninja:
 # The window tests (label "window": the viewer under Xvfb, minutes each) run in `make test`;
 # under the sanitizers they would double CI's time, so they run here only with
 # ASAN_CTEST_ARGS= (empty).
-# CorCenters.MatchTheFormulaWithTangledWeights passes with gcc (make test) but its fast
-# precomputation is off by up to 16x the tolerance in this clang build: a known finding,
-# left out here until it is understood (see the closing notes), not hidden from make test.
-ASAN_CTEST_ARGS ?= -LE window -E '^CorCenters\.MatchTheFormulaWithTangledWeights$$'
+ASAN_CTEST_ARGS ?= -LE window
 test-asan: deps-asan $(ASAN_BUILD)/build.ninja
 	cmake --build $(ASAN_BUILD) -j $(JOBS)
 	cd $(ASAN_BUILD) && LD_PRELOAD=$(MESA_DRIVER) ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
