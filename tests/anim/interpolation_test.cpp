@@ -10,6 +10,7 @@
 #include "anim_test_support.hpp"
 #include "core/anim/clip_evaluation.hpp"
 #include "core/anim/rotation_chart.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 using namespace marionette::test;
@@ -64,7 +65,7 @@ Keyframes<Quat> generalRotations(Interpolation how) {
     std::vector<Quat> q;
     Quat current = Quat::Identity();
     for (std::size_t i = 0; i < kTimes.size(); ++i) {
-        const Vec3 step(g(rng), g(rng), g(rng));
+        const Vec3 step = drawVec3(g, rng);
         current = current * Quat(Eigen::AngleAxisf(0.9f, step.normalized()));
         q.push_back(current);
     }
@@ -199,11 +200,15 @@ TEST(Interpolation, CubicIsGltfCubicSpline) {
     Keyframes<Quat> rk = generalRotations(Interpolation::Cubic);
     std::mt19937 rng(3);
     std::uniform_real_distribution<float> u(-2, 2);
+    const auto quatTangent = [&] {
+        const float w = u(rng), x = u(rng), y = u(rng), z = u(rng);  // in this order (see random_draws.hpp)
+        return Quat(0.3f * w, 0.3f * x, 0.3f * y, 0.3f * z);
+    };
     for (std::size_t i = 0; i < kTimes.size(); ++i) {
-        tk.inTangents.emplace_back(u(rng), u(rng), u(rng));
-        tk.outTangents.emplace_back(u(rng), u(rng), u(rng));
-        rk.inTangents.emplace_back(u(rng) * 0.3f, u(rng) * 0.3f, u(rng) * 0.3f, u(rng) * 0.3f);
-        rk.outTangents.emplace_back(u(rng) * 0.3f, u(rng) * 0.3f, u(rng) * 0.3f, u(rng) * 0.3f);
+        tk.inTangents.push_back(drawVec3(u, rng));
+        tk.outTangents.push_back(drawVec3(u, rng));
+        rk.inTangents.push_back(quatTangent());
+        rk.outTangents.push_back(quatTangent());
     }
     for (float t : sampleTimes()) {
         const float c = std::clamp(t, kTimes.front(), kTimes.back());

@@ -10,6 +10,7 @@
 #include "core/anim/retarget.hpp"
 #include "core/pose/forward_kinematics.hpp"
 #include "test_support.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 using namespace marionette::test;
@@ -30,11 +31,11 @@ Clip busyClip(const Skeleton& s, unsigned seed) {
         for (int k = 0; k < 6; ++k, time += gap(rng)) {
             const Interpolation how = kinds[rng() % 3];
             t.rotation.times.push_back(time);
-            t.rotation.values.push_back(s.joint(j).rest.rotation * quatFromEulerXYZ(Vec3(u(rng), u(rng), u(rng))));
+            t.rotation.values.push_back(s.joint(j).rest.rotation * quatFromEulerXYZ(drawVec3(u, rng)));
             t.rotation.interpolation.push_back(how);
             if (j == s.root()) {
                 t.translation.times.push_back(time);
-                t.translation.values.push_back(s.joint(j).rest.translation + Vec3(u(rng), u(rng), u(rng)));
+                t.translation.values.push_back(s.joint(j).rest.translation + drawVec3(u, rng));
                 t.translation.interpolation.push_back(how);
             }
         }

@@ -9,6 +9,7 @@
 #include "core/anim/clip_check.hpp"
 #include "core/anim/clip_evaluation.hpp"
 #include "core/anim/sampling_job.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 using namespace marionette::test;
@@ -29,11 +30,11 @@ ClipPtr mixedClip(int joints, int keys, unsigned seed) {
         for (int k = 0; k < keys; ++k, t += gap(rng)) {
             const Interpolation how = kinds[rng() % 3];
             track.rotation.times.push_back(t);
-            track.rotation.values.push_back(quatFromEulerXYZ(Vec3(u(rng), u(rng), u(rng))));
+            track.rotation.values.push_back(quatFromEulerXYZ(drawVec3(u, rng)));
             track.rotation.interpolation.push_back(how);
             if (j % 3 == 0) {
                 track.translation.times.push_back(t);
-                track.translation.values.emplace_back(u(rng), u(rng), u(rng));
+                track.translation.values.push_back(drawVec3(u, rng));
                 track.translation.interpolation.push_back(how);
             }
             if (j % 4 == 1 && k % 2 == 0) {

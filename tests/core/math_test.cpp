@@ -1,4 +1,5 @@
 #include "core/math.hpp"
+#include "random_draws.hpp"
 
 #include <gtest/gtest.h>
 
@@ -22,7 +23,8 @@ TEST(Math, EulerRoundTrip) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> angle(-3.1f, 3.1f), pitch(-1.5f, 1.5f);
     for (int i = 0; i < 1000; ++i) {
-        const Vec3 e(angle(rng), pitch(rng), angle(rng));
+        const float x = angle(rng), y = pitch(rng), z = angle(rng);  // in this order (see random_draws.hpp)
+        const Vec3 e(x, y, z);
         const Vec3 back = eulerXYZFromQuat(quatFromEulerXYZ(e));
         EXPECT_TRUE(back.isApprox(e, 1e-3f)) << e.transpose() << " -> " << back.transpose();
     }
@@ -40,7 +42,7 @@ TEST(Math, EulerNearGivesBackTheTripleThatWasSet) {
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> angle(-3.14f, 3.14f);
     for (int i = 0; i < 5000; ++i) {
-        Vec3 e(angle(rng), angle(rng), angle(rng));
+        Vec3 e = drawVec3(angle, rng);
         if (i % 10 == 0) e.y() = (i % 20 ? 1.0f : -1.0f) * (1.5707964f + 0.01f * angle(rng));  // near the gimbal
         const Vec3 back = eulerXYZNear(quatFromEulerXYZ(e), e);
         const Mat3 want = quatFromEulerXYZ(e).toRotationMatrix();

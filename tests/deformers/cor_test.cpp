@@ -11,6 +11,7 @@
 #include "core/skinning/random_rig.hpp"
 #include "core/skinning/tube_rig.hpp"
 #include "test_support.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 
@@ -269,7 +270,7 @@ TEST(CorKernel, MatchesTheReferenceOnRandomRigs) {
         std::mt19937 rng(5);
         std::uniform_real_distribution<float> unit(-1, 1);
         std::vector<Vec3> centers(rig.positions.size());
-        for (Vec3& c : centers) c = Vec3(unit(rng), unit(rng), unit(rng));
+        for (Vec3& c : centers) c = drawVec3(unit, rng);
         expectKernelMatches("random " + std::to_string(s[0]) + "x" + std::to_string(s[1]) + " J" + std::to_string(s[2]),
                             rig.positions, rig.normals, centers, rig.weights, rig.skinTransforms);
     }

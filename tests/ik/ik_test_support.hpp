@@ -15,6 +15,7 @@
 #include "core/pose/forward_kinematics.hpp"
 #include "core/pose/pose.hpp"
 #include "test_support.hpp"
+#include "random_draws.hpp"
 
 namespace marionette::iktest {
 
@@ -27,7 +28,7 @@ inline Skeleton randomChain(int n, std::mt19937& rng) {
         joints[j].name = "j" + std::to_string(j);
         joints[j].parent = j - 1;
         if (j > 0) {
-            Vec3 d(coord(rng), coord(rng), coord(rng));
+            Vec3 d = drawVec3(coord, rng);
             if (d.norm() < 0.1f) d = Vec3::UnitY();
             joints[j].rest.translation = length(rng) * d.normalized();
         }
@@ -38,7 +39,7 @@ inline Skeleton randomChain(int n, std::mt19937& rng) {
 
 inline Quat randomTurn(std::mt19937& rng, float maxAngle) {
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    Vec3 axis(u(rng), u(rng), u(rng));
+    Vec3 axis = drawVec3(u, rng);
     if (axis.norm() < 1e-3f) axis = Vec3::UnitX();
     const float angle = maxAngle * std::abs(u(rng));
     return Quat(Eigen::AngleAxisf(angle, axis.normalized()));

@@ -10,6 +10,7 @@
 #include "core/builtin/builtin_limits.hpp"
 #include "core/ik/ik_chain.hpp"
 #include "ik_test_support.hpp"
+#include "random_draws.hpp"
 
 namespace marionette {
 namespace {
@@ -334,8 +335,13 @@ TEST(IkSolvers, LimitedRandomChainsStayInRange) {
         JointLimits limits(s);
         std::uniform_real_distribution<float> half(5.0f, 60.0f);
         for (int j = 0; j < s.size(); ++j) {
-            if (j % 2) limits.set(j, JointLimit::euler(-Vec3(half(rng), half(rng), half(rng)), Vec3(half(rng), half(rng), half(rng))));
-            else limits.set(j, JointLimit::swingTwist(half(rng), -half(rng), half(rng)));
+            if (j % 2) {
+                const Vec3 low = -drawVec3(half, rng);
+                limits.set(j, JointLimit::euler(low, drawVec3(half, rng)));
+            } else {
+                const float cone = half(rng), twistLow = -half(rng), twistHigh = half(rng);
+                limits.set(j, JointLimit::swingTwist(cone, twistLow, twistHigh));
+            }
         }
         for (const IkSolverInfo& info : ikSolvers()) {
             IkProblem problem;

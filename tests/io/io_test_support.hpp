@@ -14,6 +14,7 @@
 #include "core/io/asset_spec.hpp"
 #include "core/pose/pose.hpp"
 #include "core/scene/instance.hpp"
+#include "random_draws.hpp"
 
 namespace iotest {
 
@@ -70,9 +71,9 @@ inline Pose randomPose(const Skeleton& s, unsigned seed, float amount = 0.7f, bo
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     Pose pose = Pose::rest(s);
     for (int j = 0; j < s.size(); ++j) {
-        setJointEuler(s, pose, j, Vec3(amount * u(rng), amount * u(rng), amount * u(rng)));
+        setJointEuler(s, pose, j, amount * drawVec3(u, rng));
         if (translateAndScale && j % 3 == 1) {
-            pose[j].translation += 0.05f * Vec3(u(rng), u(rng), u(rng));
+            pose[j].translation += 0.05f * drawVec3(u, rng);
             pose[j].scale = Vec3::Constant(1.0f + 0.2f * u(rng));
         }
     }

@@ -10,6 +10,7 @@
 #include "core/meshik/gradient_operator.hpp"
 #include "meshik_scenes.hpp"
 #include "test_support.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 using namespace marionette::meshik;
@@ -63,7 +64,8 @@ TEST(PolarDecomposition, RecoversRotationAndStretch) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int trial = 0; trial < 50; ++trial) {
-        const Mat3d R = rotation(3.0 * u(rng), Vec3d(u(rng), u(rng), u(rng)) + Vec3d(0, 0, 1.5));
+        const double angle = 3.0 * u(rng);
+        const Mat3d R = rotation(angle, drawVec3<Vec3d>(u, rng) + Vec3d(0, 0, 1.5));
         Mat3d B = Mat3d::Random();
         const Mat3d S = B * B.transpose() + 0.1 * Mat3d::Identity();  // symmetric positive definite
         const PolarDecomposition p = polarDecomposition(R * S);

@@ -8,6 +8,7 @@
 #include "core/skinning/dual_quaternion.hpp"
 #include "core/skinning/fast_skinning.hpp"
 #include "test_support.hpp"
+#include "random_draws.hpp"
 
 using namespace marionette;
 
@@ -54,9 +55,10 @@ TEST(DualQuaternion, AntipodalQuaternionsAreAlignedBeforeBlending) {
     DualQuat qa, qb;
     bool found = false;
     for (int i = 0; i < 100000 && !found; ++i) {
-        const Vec3 axis = Vec3(unit(rng), unit(rng), unit(rng)).normalized();
+        const Vec3 axis = drawVec3(unit, rng).normalized();
         a = Affine(Eigen::AngleAxisf(kPi * unit(rng), axis));
-        b = a * Eigen::AngleAxisf(0.7f * unit(rng), Vec3(unit(rng), unit(rng), unit(rng)).normalized());
+        const float angle = 0.7f * unit(rng);
+        b = a * Eigen::AngleAxisf(angle, drawVec3(unit, rng).normalized());
         qa = dualQuatFromTransform(a);
         qb = dualQuatFromTransform(b);
         found = qa.real.coeffs().dot(qb.real.coeffs()) < -0.5f;
