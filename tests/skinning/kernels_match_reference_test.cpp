@@ -146,6 +146,34 @@ TEST(KernelsMatchReference, LongChainThroughPalettes) {
     expectMatches(pb, BlendKind::DualQuaternion);
 }
 
+// Past 128 joints, AVX-512 LBS reads a block either through its palette or as whole matrices
+// (kernel_args.hpp), whichever the packing found cheaper; here both kinds share one call: the first half's blocks use a
+// few neighbouring joints (palettes), the second half's use random ones (whole matrices), with
+// 1 to 8 influences a vertex (padded rows), a partial last block, and 203 joints.
+TEST(KernelsMatchReference, WholeMatricesAndPalettesInOneCall) {
+    constexpr int kJoints = 203, kVertices = 4099;
+    const RandomRig rig = makeRandomRig(kVertices, 1, kJoints, 3);
+    SkinWeights w;
+    std::uint32_t state = 12345;
+    const auto next = [&] { return state = state * 1664525u + 1013904223u; };
+    for (int v = 0; v < kVertices; ++v) {
+        std::vector<std::pair<std::uint32_t, float>> row;
+        const int count = 1 + v % 8;
+        for (int k = 0; k < count; ++k) {
+            const std::uint32_t j = v < kVertices / 2 ? static_cast<std::uint32_t>((v / 16 + k % 3) % kJoints) : next() % kJoints;
+            row.emplace_back(j, 0.1f + static_cast<float>(next() % 1000) / 1000.0f);
+        }
+        w.addRow(row);
+    }
+    normalizeRows(w, 0);
+    Problem pb{"palettes and whole matrices J203", rig.positions, rig.normals, w, randomRigidTransforms(kJoints, 2.0f, 9)};
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    EXPECT_GT(packed.paletteBlockCount(), 0);
+    EXPECT_LT(packed.paletteBlockCount(), packed.blockCount());
+    expectMatches(pb, BlendKind::LinearBlend);
+    expectMatches(pb, BlendKind::DualQuaternion);
+}
+
 TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {
     // Rows of 1..9 influences side by side: narrow vertices are padded in their block.
     SkinWeights w;

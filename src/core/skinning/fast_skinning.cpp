@@ -1,6 +1,7 @@
 #include "core/skinning/fast_skinning.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -40,9 +41,12 @@ SimdLevel bestSimdLevel() {
 
 namespace {
 
+SimdLevel resolved(SimdLevel level) {
+    return level == SimdLevel::Best || !simdLevelSupported(level) ? bestSimdLevel() : level;
+}
+
 BlockKernel kernelFor(SimdLevel level) {
-    if (level == SimdLevel::Best || !simdLevelSupported(level)) level = bestSimdLevel();
-    switch (level) {
+    switch (resolved(level)) {
         case SimdLevel::Avx512: return skinBlocksAvx512;
         case SimdLevel::Avx2: return skinBlocksAvx2;
         default: return skinBlocksSse2;
@@ -74,6 +78,20 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
             for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
         }
     }
+}
+
+// LBS's matrices joint by joint, 16 floats each (the table's 12 elements, then zeros), in
+// 64-byte aligned storage: one cache line a joint, for blendWholeMatrices (kernel_args.hpp).
+const float* fillJointMatrices(std::span<const Affine> m, std::vector<float>& storage) {
+    storage.assign(m.size() * 16 + 16, 0.0f);
+    const auto misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+    float* rows = storage.data() + (misalignment ? (64 - misalignment) / sizeof(float) : 0);
+    for (std::size_t j = 0; j < m.size(); ++j) {
+        const float* col = m[j].matrix().data();  // column-major 4x4
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 3; ++r) rows[16 * j + static_cast<std::size_t>(c * 3 + r)] = col[c * 4 + r];
+    }
+    return rows;
 }
 
 // Blocks per thread below which waking another thread costs more than it saves.
@@ -119,6 +137,9 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.centers = blend == BlendKind::CenterOfRotation ? centers.data() : nullptr;
     a.table = table.data();
     a.jointCount = static_cast<int>(skinTransforms.size());
+    thread_local std::vector<float> jointMatrices;
+    if (blend == BlendKind::LinearBlend && a.jointCount >= kWholeMatrixMinJoints && resolved(options.simd) == SimdLevel::Avx512)
+        a.jointMatrices = fillJointMatrices(skinTransforms, jointMatrices);
     a.vertexCount = vertices;
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();

@@ -26,6 +26,15 @@ inline constexpr int kLbsRows = 12;
 inline constexpr int kDqsRows = 8;
 inline constexpr int kCorRows = 16;
 
+// LBS on AVX-512 past the permutes' reach (more than 128 joints) reads a block's rows as whole
+// matrices instead of gathering them: per vertex and influence, the joint's 3x4 matrix is one
+// 64-byte row of `jointMatrices` (16 floats: the 12 of the table above in the same order, then
+// 4 zeros), loaded whole and multiplied by the broadcast weight; the block's 16 blended
+// matrices are then transposed to the lanes' layout. Its cost does not grow with the joint
+// count. (A block with a palette reads the palette: the packing gives one only where it is
+// the cheaper, packed_skin.cpp.)
+inline constexpr int kWholeMatrixMinJoints = 129;
+
 enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion, CenterOfRotation };
 
 struct KernelArgs {
@@ -48,6 +57,8 @@ struct KernelArgs {
     const float* centers = nullptr;
     const float* table = nullptr;
     int tableStride = 0;
+    // LBS only: the same matrices joint by joint, 16 floats each, 64-byte aligned (above).
+    const float* jointMatrices = nullptr;
     int jointCount = 0;
     std::size_t vertexCount = 0;
     float* outPositions = nullptr;  // vertexCount * 3 floats, x y z per vertex

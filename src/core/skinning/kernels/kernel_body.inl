@@ -24,6 +24,14 @@ namespace {
 using marionette::skinning_detail::KernelArgs;
 using marionette::skinning_detail::kBlock;
 
+// Whether LBS blends this block's rows as whole matrices (kernel_args.hpp): only where the
+// fetch policy F can (AVX-512 past the permutes) and the block has no palette.
+template <class F>
+bool blendsWholeMatrices(const KernelArgs& a, bool hasPalette) {
+    if constexpr (requires { F::kBlendsWholeMatrices; }) return a.jointMatrices != nullptr && !hasPalette;
+    return false;
+}
+
 // LBS: blend the 3x4 matrices, then transform the bind position (and the normal by the
 // blended linear part, renormalized).
 template <class S, class F, bool kNormals>
@@ -39,7 +47,9 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             if (firstVertex + s >= a.vertexCount) break;
             V m[12];
             for (V& e : m) e = S::zero();
-            if (p0 != p1) {
+            if (blendsWholeMatrices<F>(a, p0 != p1)) {
+                if constexpr (requires(V* out) { F::blendWholeMatrices(a, r0, r1, out); }) F::blendWholeMatrices(a, r0, r1, m);
+            } else if (p0 != p1) {
                 // The block's palette: every lane blends each palette joint's matrix, broadcast,
                 // by its own weight (0 where the lane's vertex does not use that joint).
                 for (std::size_t p = p0; p < p1; ++p) {

@@ -88,10 +88,56 @@ struct PermuteChunks {
         return v;
     }
 };
+// Past 128 joints: a gather per element row (about 25 cycles each here), except that LBS
+// reads a block's rows as whole matrices instead (kernel_args.hpp, blendWholeMatrices).
 struct Gather {
+    static constexpr bool kBlendsWholeMatrices = true;
     __m512i j;
     Gather(const KernelArgs&, __m512i idx) : j(idx) {}
     __m512 get(const float* row) const { return _mm512_i32gather_ps(j, row, 4); }
+
+    // m[e] = lane l's sum over the block's rows of weight * M_joint[e]: per lane and row one
+    // index load, one 64-byte matrix load and one FMA with the broadcast weight, whatever the
+    // skeleton's size; then the 16 lanes' matrices are transposed into the 12 element rows.
+    static void blendWholeMatrices(const KernelArgs& a, std::size_t r0, std::size_t r1, __m512* m) {
+        __m512 acc[16];
+        for (__m512& v : acc) v = _mm512_setzero_ps();
+        for (std::size_t r = r0; r < r1; ++r) {
+            const std::int32_t* joint = a.joints + r * kBlock;
+            const float* weight = a.weights + r * kBlock;
+            for (int l = 0; l < 16; ++l)
+                acc[l] = _mm512_fmadd_ps(_mm512_set1_ps(weight[l]),
+                                         _mm512_load_ps(a.jointMatrices + 16 * static_cast<std::size_t>(joint[l])), acc[l]);
+        }
+        transposeToElements(acc, m);
+    }
+
+    // The 16x16 transpose, stopped at the 12 rows LBS needs: acc[l] holds lane l's elements
+    // 0..15, m[e] gets element e of every lane. Pairs of lanes interleave by float, then by
+    // pairs of floats, leaving in each register four lanes' elements {c, 4+c, 8+c, 12+c}, one
+    // per 128-bit quarter; two rounds of quarter shuffles then gather each element's quarters.
+    static void transposeToElements(const __m512* acc, __m512* m) {
+        __m512 t[16], u[16];
+        for (int i = 0; i < 16; i += 2) {
+            t[i] = _mm512_unpacklo_ps(acc[i], acc[i + 1]);
+            t[i + 1] = _mm512_unpackhi_ps(acc[i], acc[i + 1]);
+        }
+        const auto lo = [](__m512 x, __m512 y) { return _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(x), _mm512_castps_pd(y))); };
+        const auto hi = [](__m512 x, __m512 y) { return _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(x), _mm512_castps_pd(y))); };
+        for (int k = 0; k < 16; k += 4) {
+            u[k] = lo(t[k], t[k + 2]);
+            u[k + 1] = hi(t[k], t[k + 2]);
+            u[k + 2] = lo(t[k + 1], t[k + 3]);
+            u[k + 3] = hi(t[k + 1], t[k + 3]);
+        }
+        for (int c = 0; c < 4; ++c) {
+            const __m512 v0 = _mm512_shuffle_f32x4(u[c], u[4 + c], 0x44), v1 = _mm512_shuffle_f32x4(u[c], u[4 + c], 0xEE);
+            const __m512 v2 = _mm512_shuffle_f32x4(u[8 + c], u[12 + c], 0x44), v3 = _mm512_shuffle_f32x4(u[8 + c], u[12 + c], 0xEE);
+            m[c] = _mm512_shuffle_f32x4(v0, v2, 0x88);
+            m[4 + c] = _mm512_shuffle_f32x4(v0, v2, 0xDD);
+            m[8 + c] = _mm512_shuffle_f32x4(v1, v3, 0x88);
+        }
+    }
 };
 
 }  // namespace
