@@ -41,12 +41,9 @@ SimdLevel bestSimdLevel() {
 
 namespace {
 
-SimdLevel resolved(SimdLevel level) {
-    return level == SimdLevel::Best || !simdLevelSupported(level) ? bestSimdLevel() : level;
-}
-
 BlockKernel kernelFor(SimdLevel level) {
-    switch (resolved(level)) {
+    if (level == SimdLevel::Best || !simdLevelSupported(level)) level = bestSimdLevel();
+    switch (level) {
         case SimdLevel::Avx512: return skinBlocksAvx512;
         case SimdLevel::Avx2: return skinBlocksAvx2;
         default: return skinBlocksSse2;
@@ -138,8 +135,7 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.table = table.data();
     a.jointCount = static_cast<int>(skinTransforms.size());
     thread_local std::vector<float> jointMatrices;
-    if (blend == BlendKind::LinearBlend && a.jointCount >= kWholeMatrixMinJoints && resolved(options.simd) == SimdLevel::Avx512)
-        a.jointMatrices = fillJointMatrices(skinTransforms, jointMatrices);
+    if (blend == BlendKind::LinearBlend) a.jointMatrices = fillJointMatrices(skinTransforms, jointMatrices);
     a.vertexCount = vertices;
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();

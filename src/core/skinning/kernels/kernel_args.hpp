@@ -32,8 +32,8 @@ inline constexpr int kCorRows = 16;
 // 4 zeros), loaded whole and multiplied by the broadcast weight; the block's 16 blended
 // matrices are then transposed to the lanes' layout. Its cost does not grow with the joint
 // count. (A block with a palette reads the palette: the packing gives one only where it is
-// the cheaper, packed_skin.cpp.)
-inline constexpr int kWholeMatrixMinJoints = 129;
+// the cheaper, packed_skin.cpp.) Palettes read their broadcast elements from `jointMatrices`
+// too: a joint's 12 elements at constant offsets, where the table would need a stride each.
 
 enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion, CenterOfRotation };
 
@@ -57,7 +57,8 @@ struct KernelArgs {
     const float* centers = nullptr;
     const float* table = nullptr;
     int tableStride = 0;
-    // LBS only: the same matrices joint by joint, 16 floats each, 64-byte aligned (above).
+    // LBS only (always set for it): the same matrices joint by joint, 16 floats each, 64-byte
+    // aligned (above).
     const float* jointMatrices = nullptr;
     int jointCount = 0;
     std::size_t vertexCount = 0;

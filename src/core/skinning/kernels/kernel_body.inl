@@ -27,8 +27,8 @@ using marionette::skinning_detail::kBlock;
 // Whether LBS blends this block's rows as whole matrices (kernel_args.hpp): only where the
 // fetch policy F can (AVX-512 past the permutes) and the block has no palette.
 template <class F>
-bool blendsWholeMatrices(const KernelArgs& a, bool hasPalette) {
-    if constexpr (requires { F::kBlendsWholeMatrices; }) return a.jointMatrices != nullptr && !hasPalette;
+bool blendsWholeMatrices(bool hasPalette) {
+    if constexpr (requires { F::kBlendsWholeMatrices; }) return !hasPalette;
     return false;
 }
 
@@ -47,15 +47,16 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             if (firstVertex + s >= a.vertexCount) break;
             V m[12];
             for (V& e : m) e = S::zero();
-            if (blendsWholeMatrices<F>(a, p0 != p1)) {
+            if (blendsWholeMatrices<F>(p0 != p1)) {
                 if constexpr (requires(V* out) { F::blendWholeMatrices(a, r0, r1, out); }) F::blendWholeMatrices(a, r0, r1, m);
             } else if (p0 != p1) {
                 // The block's palette: every lane blends each palette joint's matrix, broadcast,
                 // by its own weight (0 where the lane's vertex does not use that joint).
+                // The joint's 12 elements are neighbours in jointMatrices: constant offsets.
                 for (std::size_t p = p0; p < p1; ++p) {
                     const V w = S::load(a.paletteWeights + p * kBlock + s);
-                    const float* col = table + a.paletteJoints[p];
-                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(col[e * stride]), m[e]);
+                    const float* col = a.jointMatrices + 16 * static_cast<std::size_t>(a.paletteJoints[p]);
+                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(col[e]), m[e]);
                 }
             } else {
                 for (std::size_t r = r0; r < r1; ++r) {
