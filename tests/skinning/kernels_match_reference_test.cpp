@@ -146,7 +146,7 @@ TEST(KernelsMatchReference, LongChainThroughPalettes) {
     expectMatches(pb, BlendKind::DualQuaternion);
 }
 
-// Past 128 joints, AVX-512 LBS reads a block either through its palette or as whole matrices
+// Past 32 joints, AVX-512 LBS reads a block either through its palette or as whole matrices
 // (kernel_args.hpp), whichever the packing found cheaper; here both kinds share one call: the first half's blocks use a
 // few neighbouring joints (palettes), the second half's use random ones (whole matrices), with
 // 1 to 8 influences a vertex (padded rows), a partial last block, and 203 joints.

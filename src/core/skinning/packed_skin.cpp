@@ -24,19 +24,18 @@ void putSoA(std::vector<float>& rows, int v, const Vec3& p) {
 
 // Whether LBS should blend a block through a dense palette of `distinct` joints rather than
 // through its `rows` influence rows. A row costs, per matrix element, a fetch of each lane's
-// joint (a load and a register permute up to 32 joints, one more permute per 32 joints up
-// to 128) and an FMA; past 128 joints the AVX-512 kernel reads a row as 16 whole matrices
-// instead (kernel_args.hpp: per lane an index load, a 64-byte load and an FMA, then a share
-// of the block's transpose). A palette joint costs one FMA with a broadcast load per element.
-// The costs of a row, in palette joints, were measured on the AVX-512 machine of
-// docs/performance.md (loaded; 2026-12-15): about 1.5 up to 32 joints (Model1: 0.27 against
-// 0.18 ns a vertex) and 2.1 to 2.6 as whole matrices (a random 200-joint rig: 12.6 ns a
-// vertex through palettes of about 55 joints, 2.75 ns through its 4 rows, less a fixed 0.5 to
-// 1 ns of transform and stores); 1.5 and 2.5 are taken. The 33..128 range is the chunked
-// permute's estimate, not measured. AVX2 and SSE2 take the same choice; past 128 joints they
-// gather instead, which measured no slower than the palettes on AVX2 (25 against 26-29 ns).
+// joint (a load and a register permute, up to 32 joints) and an FMA; past 32 joints the
+// AVX-512 kernel reads a row as 16 whole matrices instead (kernel_args.hpp: per lane an index
+// load, a 64-byte load and an FMA, then a share of the block's transpose). A palette joint
+// costs one FMA with a broadcast load per element. The costs of a row, in palette joints,
+// were measured on the AVX-512 machine of docs/performance.md (loaded; 2026-12-15): about 1.5
+// up to 32 joints (Model1: 0.27 against 0.18 ns a vertex) and 2.1 to 2.6 as whole matrices (a
+// random 200-joint rig: 12.6 ns a vertex through palettes of about 55 joints, 2.75 ns through
+// its 4 rows, less a fixed 0.5 to 1 ns of transform and stores); 1.5 and 2.5 are taken. AVX2
+// and SSE2 take the same choice; past their permutes they gather instead, which measured no
+// slower than the palettes on AVX2 (25 against 26-29 ns, 200 joints).
 bool paletteIsCheaper(int distinct, int rows, int skeletonJoints) {
-    const int halfRowCost = skeletonJoints <= 32 ? 3 : skeletonJoints <= 128 ? 2 * (1 + (skeletonJoints + 31) / 32) : 5;
+    const int halfRowCost = skeletonJoints <= 32 ? 3 : 5;
     return 2 * distinct <= rows * halfRowCost;
 }
 

@@ -68,33 +68,10 @@ struct Permute32 {
         return _mm512_permutex2var_ps(_mm512_loadu_ps(row), j, _mm512_loadu_ps(row + 16));
     }
 };
-// Up to kMaxChunks * 32 joints: one two-register permute per 32 joints (the permute reads
-// only the index's low 5 bits), each lane keeping its own chunk's value. A handful of
-// permutes is much cheaper than a gather, which takes ~25 cycles here.
-constexpr int kMaxChunks = 4;  // measured: at 7 chunks this is no faster than the gather
-struct PermuteChunks {
-    __m512i j;
-    int chunks;
-    __mmask16 inChunk[kMaxChunks];
-    PermuteChunks(const KernelArgs& a, __m512i idx) : j(idx), chunks((a.jointCount + 31) / 32) {
-        const __m512i chunk = _mm512_srli_epi32(idx, 5);
-        for (int c = 1; c < chunks; ++c) inChunk[c] = _mm512_cmpeq_epi32_mask(chunk, _mm512_set1_epi32(c));
-    }
-    __m512 get(const float* row) const {
-        __m512 v = _mm512_permutex2var_ps(_mm512_loadu_ps(row), j, _mm512_loadu_ps(row + 16));
-        for (int c = 1; c < chunks; ++c)
-            v = _mm512_mask_mov_ps(v, inChunk[c],
-                                   _mm512_permutex2var_ps(_mm512_loadu_ps(row + 32 * c), j, _mm512_loadu_ps(row + 32 * c + 16)));
-        return v;
-    }
-};
-// Past 128 joints: a gather per element row (about 25 cycles each here), except that LBS
-// reads a block's rows as whole matrices instead (kernel_args.hpp, blendWholeMatrices).
-struct Gather {
+// LBS past 32 joints reads a block's rows as whole matrices (kernel_args.hpp) rather than
+// through its fetch policy: the policies for more joints derive from this.
+struct WholeMatrixRows {
     static constexpr bool kBlendsWholeMatrices = true;
-    __m512i j;
-    Gather(const KernelArgs&, __m512i idx) : j(idx) {}
-    __m512 get(const float* row) const { return _mm512_i32gather_ps(j, row, 4); }
 
     // m[e] = lane l's sum over the block's rows of weight * M_joint[e]: per lane and row one
     // index load, one 64-byte matrix load and one FMA with the broadcast weight, whatever the
@@ -138,6 +115,34 @@ struct Gather {
             m[8 + c] = _mm512_shuffle_f32x4(v1, v3, 0x88);
         }
     }
+};
+
+// Up to kMaxChunks * 32 joints: one two-register permute per 32 joints (the permute reads
+// only the index's low 5 bits), each lane keeping its own chunk's value. A handful of
+// permutes is much cheaper than a gather, which takes ~25 cycles here.
+constexpr int kMaxChunks = 4;  // measured: at 7 chunks this is no faster than the gather
+struct PermuteChunks : WholeMatrixRows {
+    __m512i j;
+    int chunks;
+    __mmask16 inChunk[kMaxChunks];
+    PermuteChunks(const KernelArgs& a, __m512i idx) : j(idx), chunks((a.jointCount + 31) / 32) {
+        const __m512i chunk = _mm512_srli_epi32(idx, 5);
+        for (int c = 1; c < chunks; ++c) inChunk[c] = _mm512_cmpeq_epi32_mask(chunk, _mm512_set1_epi32(c));
+    }
+    __m512 get(const float* row) const {
+        __m512 v = _mm512_permutex2var_ps(_mm512_loadu_ps(row), j, _mm512_loadu_ps(row + 16));
+        for (int c = 1; c < chunks; ++c)
+            v = _mm512_mask_mov_ps(v, inChunk[c],
+                                   _mm512_permutex2var_ps(_mm512_loadu_ps(row + 32 * c), j, _mm512_loadu_ps(row + 32 * c + 16)));
+        return v;
+    }
+};
+// Past 128 joints: a gather per element row (about 25 cycles each here); LBS reads a
+// block's rows as whole matrices instead (WholeMatrixRows).
+struct Gather : WholeMatrixRows {
+    __m512i j;
+    Gather(const KernelArgs&, __m512i idx) : j(idx) {}
+    __m512 get(const float* row) const { return _mm512_i32gather_ps(j, row, 4); }
 };
 
 }  // namespace
