@@ -27,6 +27,8 @@ cases=(
   "200 joints, random 4 influences|--joints 200"
   "1,000,000 x 4|--vertices 1000000"
   "1,000,000 x 4, 2 threads|--vertices 1000000 --threads 2"
+  "13,336 x 5, 18 joints|--influences 5"
+  "13,336 x 6, 18 joints|--influences 6"
 )
 start=$SECONDS
 echo "bench-figures: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -64,6 +66,12 @@ row("Model1: the random 4-influence rig of the same size", m1["ns_per_vertex"] /
 row("200 joints: the 18-joint time", j200["ns_per_vertex"] / r13["ns_per_vertex"], 1.5)
 row("1M, 1 thread: the measured floor", big1["floor_ratio"], 1.25)
 row("1M, 2 threads: the measured floor", big2["floor_ratio"], 1.25)
+# Model1's essential work: 5.64 nonzero weights a vertex. Random rigs with 5 and 6 influences
+# have no padding at all; Model1's 1.1x target is within reach only if 5.64 unpadded
+# influences cost at most that much more than 4 (interpolated between the two).
+r5, r6 = by[names[7]], by[names[8]]
+unpadded = (r5["ns_per_vertex"] + 0.64 * (r6["ns_per_vertex"] - r5["ns_per_vertex"])) / r13["ns_per_vertex"]
+print(f"| (Model1's bound: 5.64 unpadded influences against 4, from the 5- and 6-influence rigs) | {unpadded:.3f}x | |")
 ms = load["ms"]
 print(f"| Loading Model1: median {ms:.2f} ms | | {'yes' if ms <= 5 else 'no'} (target 5 ms) |")
 EOF
