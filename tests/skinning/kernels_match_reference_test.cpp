@@ -115,6 +115,24 @@ TEST(KernelsMatchReference, CourseModelsDqs) {
     for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), BlendKind::DualQuaternion);
 }
 
+// Model1's smooth, padded weights through the whole-matrix path: given more transforms than
+// it uses (40 and 200, past the permutes), its blocks without a palette are read as whole
+// matrices, the others through their palettes.
+TEST(KernelsMatchReference, Model1WithManyTransformsThroughWholeMatrices) {
+    SKIP_WITHOUT_COURSE_DATA();
+    Problem pb = courseProblem(1);
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    ASSERT_GT(packed.paletteBlockCount(), 0);
+    ASSERT_LT(packed.paletteBlockCount(), packed.blockCount());
+    const AffineList extra = randomRigidTransforms(200, 2.0f, 4);
+    for (int joints : {40, 200}) {
+        Problem more = pb;
+        more.name += " with " + std::to_string(joints) + " transforms";
+        more.transforms.insert(more.transforms.end(), extra.begin(), extra.begin() + (joints - static_cast<int>(pb.transforms.size())));
+        expectMatches(more, BlendKind::LinearBlend);
+    }
+}
+
 // Joint counts on both sides of each fetch path's limit (8, 16, 32, 128 joints) and vertex
 // counts that leave partial blocks and partial SIMD steps.
 TEST(KernelsMatchReference, RandomRigs) {
