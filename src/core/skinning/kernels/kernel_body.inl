@@ -25,7 +25,7 @@ using marionette::skinning_detail::KernelArgs;
 using marionette::skinning_detail::kBlock;
 
 // Whether LBS blends this block's rows as whole matrices (kernel_args.hpp): only where the
-// fetch policy F can (AVX-512 past the permutes) and the block has no palette.
+// fetch policy F can (AVX-512 and AVX2 past their permutes) and the block has no palette.
 template <class F>
 bool blendsWholeMatrices(bool hasPalette) {
     if constexpr (requires { F::kBlendsWholeMatrices; }) return !hasPalette;
@@ -48,7 +48,7 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             V m[12];
             for (V& e : m) e = S::zero();
             if (blendsWholeMatrices<F>(p0 != p1)) {
-                if constexpr (requires(V* out) { F::blendWholeMatrices(a, r0, r1, out); }) F::blendWholeMatrices(a, r0, r1, m);
+                if constexpr (requires(V* out) { F::blendWholeMatrices(a, r0, r1, s, out); }) F::blendWholeMatrices(a, r0, r1, s, m);
             } else if (p0 != p1) {
                 // The block's palette: every lane blends each palette joint's matrix, broadcast,
                 // by its own weight (0 where the lane's vertex does not use that joint).

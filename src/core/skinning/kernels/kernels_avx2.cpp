@@ -62,10 +62,57 @@ struct PermuteChunks {
         return v;
     }
 };
+// Past 32 joints: a gather per element row; LBS reads a block's rows as whole matrices
+// instead (kernel_args.hpp), 8 lanes a step, in two passes: elements 0..7 of each lane's
+// joint line as one 256-bit load, then elements 8..11 as one 128-bit load (the 8 + 8
+// accumulators of one pass would take all 16 registers).
 struct Gather {
+    static constexpr bool kBlendsWholeMatrices = true;
     __m256i j;
     Gather(const KernelArgs&, __m256i idx) : j(idx) {}
     __m256 get(const float* row) const { return _mm256_i32gather_ps(row, j, 4); }
+
+    static void blendWholeMatrices(const KernelArgs& a, std::size_t r0, std::size_t r1, int s, __m256* m) {
+        __m256 lo[8];
+        for (__m256& v : lo) v = _mm256_setzero_ps();
+        for (std::size_t r = r0; r < r1; ++r)
+            for (int l = 0; l < 8; ++l)
+                lo[l] = _mm256_fmadd_ps(_mm256_set1_ps(a.weights[r * kBlock + s + l]), _mm256_load_ps(line(a, r, s + l)), lo[l]);
+        __m128 hi[8];
+        for (__m128& v : hi) v = _mm_setzero_ps();
+        for (std::size_t r = r0; r < r1; ++r)
+            for (int l = 0; l < 8; ++l)
+                hi[l] = _mm_fmadd_ps(_mm_set1_ps(a.weights[r * kBlock + s + l]), _mm_load_ps(line(a, r, s + l) + 8), hi[l]);
+        // Elements 0..7: the 8x8 transpose (pairs of lanes by float, then by pairs, then halves).
+        __m256 t[8], u[8];
+        for (int i = 0; i < 8; i += 2) {
+            t[i] = _mm256_unpacklo_ps(lo[i], lo[i + 1]);
+            t[i + 1] = _mm256_unpackhi_ps(lo[i], lo[i + 1]);
+        }
+        for (int k = 0; k < 8; k += 4) {
+            u[k] = _mm256_shuffle_ps(t[k], t[k + 2], 0x44);
+            u[k + 1] = _mm256_shuffle_ps(t[k], t[k + 2], 0xEE);
+            u[k + 2] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0x44);
+            u[k + 3] = _mm256_shuffle_ps(t[k + 1], t[k + 3], 0xEE);
+        }
+        for (int c = 0; c < 4; ++c) {
+            m[c] = _mm256_permute2f128_ps(u[c], u[4 + c], 0x20);
+            m[4 + c] = _mm256_permute2f128_ps(u[c], u[4 + c], 0x31);
+        }
+        // Elements 8..11: lanes l and l + 4 side by side, then a 4x4 transpose per half.
+        __m256 h[4];
+        for (int l = 0; l < 4; ++l) h[l] = _mm256_set_m128(hi[l + 4], hi[l]);
+        const __m256 v0 = _mm256_unpacklo_ps(h[0], h[1]), v1 = _mm256_unpackhi_ps(h[0], h[1]);
+        const __m256 v2 = _mm256_unpacklo_ps(h[2], h[3]), v3 = _mm256_unpackhi_ps(h[2], h[3]);
+        m[8] = _mm256_shuffle_ps(v0, v2, 0x44);
+        m[9] = _mm256_shuffle_ps(v0, v2, 0xEE);
+        m[10] = _mm256_shuffle_ps(v1, v3, 0x44);
+        m[11] = _mm256_shuffle_ps(v1, v3, 0xEE);
+    }
+    // Lane l's joint line in row r (64-byte aligned: jointMatrices).
+    static const float* line(const KernelArgs& a, std::size_t r, int l) {
+        return a.jointMatrices + 16 * static_cast<std::size_t>(a.joints[r * kBlock + l]);
+    }
 };
 
 }  // namespace

@@ -76,7 +76,7 @@ struct WholeMatrixRows {
     // m[e] = lane l's sum over the block's rows of weight * M_joint[e]: per lane and row one
     // index load, one 64-byte matrix load and one FMA with the broadcast weight, whatever the
     // skeleton's size; then the 16 lanes' matrices are transposed into the 12 element rows.
-    static void blendWholeMatrices(const KernelArgs& a, std::size_t r0, std::size_t r1, __m512* m) {
+    static void blendWholeMatrices(const KernelArgs& a, std::size_t r0, std::size_t r1, int /*s: 0, one step a block*/, __m512* m) {
         __m512 acc[16];
         for (__m512& v : acc) v = _mm512_setzero_ps();
         for (std::size_t r = r0; r < r1; ++r) {
