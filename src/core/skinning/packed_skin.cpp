@@ -32,9 +32,8 @@ void putSoA(std::vector<float>& rows, int v, const Vec3& p) {
 // up to 32 joints (Model1: 0.27 against 0.18 ns a vertex) and 2.1 to 2.6 as whole matrices (a
 // random 200-joint rig: 12.6 ns a vertex through palettes of about 55 joints, 2.75 ns through
 // its 4 rows, less a fixed 0.5 to 1 ns of transform and stores); 1.5 and 2.5 are taken. AVX2
-// and SSE2 take the same choice; past their permutes they gather instead. On AVX2 at 200
-// joints that measured about as fast as the palettes by the medians (25-27 against 20-29 ns)
-// and up to 20% slower by the best times; 33..128 joints were not measured there.
+// and SSE2 take the same choice; AVX2 reads rows as whole matrices past 8 joints (measured
+// faster than before at 12 to 200 joints), SSE2 fetches them lane by lane.
 bool paletteIsCheaper(int distinct, int rows, int skeletonJoints) {
     const int halfRowCost = skeletonJoints <= 32 ? 3 : 5;
     return 2 * distinct <= rows * halfRowCost;

@@ -42,35 +42,14 @@ struct Permute8 {
     Permute8(const KernelArgs&, __m256i idx) : j(idx) {}
     __m256 get(const float* row) const { return _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j); }
 };
-// Up to kMaxChunks * 8 joints: one permute per 8 joints (the permute reads only the
-// index's low 3 bits), each lane keeping its own chunk's value. Cheaper than a gather on
-// CPUs where a gather costs 20 cycles or more (AMD Zen measured here).
-constexpr int kMaxChunks = 4;
-struct PermuteChunks {
-    __m256i j;
-    int chunks;
-    __m256 inChunk[kMaxChunks];
-    PermuteChunks(const KernelArgs& a, __m256i idx) : j(idx), chunks((a.jointCount + 7) / 8) {
-        const __m256i chunk = _mm256_srli_epi32(idx, 3);
-        for (int c = 1; c < chunks; ++c)
-            inChunk[c] = _mm256_castsi256_ps(_mm256_cmpeq_epi32(chunk, _mm256_set1_epi32(c)));
-    }
-    __m256 get(const float* row) const {
-        __m256 v = _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j);
-        for (int c = 1; c < chunks; ++c)
-            v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(_mm256_loadu_ps(row + 8 * c), j), inChunk[c]);
-        return v;
-    }
-};
-// Past 32 joints: a gather per element row; LBS reads a block's rows as whole matrices
-// instead (kernel_args.hpp), 8 lanes a step, in two passes: elements 0..7 of each lane's
-// joint line as one 256-bit load, then elements 8..11 as one 128-bit load (the 8 + 8
-// accumulators of one pass would take all 16 registers).
-struct Gather {
+// LBS past 8 joints reads a block's rows as whole matrices (kernel_args.hpp) rather than
+// through its fetch policy, 8 lanes a step, in two passes: elements 0..7 of each lane's joint
+// line as one 256-bit load, then elements 8..11 as one 128-bit load (the 8 + 8 accumulators
+// of one pass would take all 16 registers). Measured on the AMD Zen of docs/performance.md
+// (loaded, alternating runs): 1.3 to 3x faster than the chunked permutes' rows at 12 and 18
+// joints, 5x faster than the gathers at 200.
+struct WholeMatrixRows {
     static constexpr bool kBlendsWholeMatrices = true;
-    __m256i j;
-    Gather(const KernelArgs&, __m256i idx) : j(idx) {}
-    __m256 get(const float* row) const { return _mm256_i32gather_ps(row, j, 4); }
 
     static void blendWholeMatrices(const KernelArgs& a, std::size_t r0, std::size_t r1, int s, __m256* m) {
         __m256 lo[8];
@@ -113,6 +92,33 @@ struct Gather {
     static const float* line(const KernelArgs& a, std::size_t r, int l) {
         return a.jointMatrices + 16 * static_cast<std::size_t>(a.joints[r * kBlock + l]);
     }
+};
+
+// Up to kMaxChunks * 8 joints: one permute per 8 joints (the permute reads only the
+// index's low 3 bits), each lane keeping its own chunk's value. Cheaper than a gather on
+// CPUs where a gather costs 20 cycles or more (AMD Zen measured here).
+constexpr int kMaxChunks = 4;
+struct PermuteChunks : WholeMatrixRows {
+    __m256i j;
+    int chunks;
+    __m256 inChunk[kMaxChunks];
+    PermuteChunks(const KernelArgs& a, __m256i idx) : j(idx), chunks((a.jointCount + 7) / 8) {
+        const __m256i chunk = _mm256_srli_epi32(idx, 3);
+        for (int c = 1; c < chunks; ++c)
+            inChunk[c] = _mm256_castsi256_ps(_mm256_cmpeq_epi32(chunk, _mm256_set1_epi32(c)));
+    }
+    __m256 get(const float* row) const {
+        __m256 v = _mm256_permutevar8x32_ps(_mm256_loadu_ps(row), j);
+        for (int c = 1; c < chunks; ++c)
+            v = _mm256_blendv_ps(v, _mm256_permutevar8x32_ps(_mm256_loadu_ps(row + 8 * c), j), inChunk[c]);
+        return v;
+    }
+};
+// Past 32 joints: a gather per element row (LBS reads whole matrices instead).
+struct Gather : WholeMatrixRows {
+    __m256i j;
+    Gather(const KernelArgs&, __m256i idx) : j(idx) {}
+    __m256 get(const float* row) const { return _mm256_i32gather_ps(row, j, 4); }
 };
 
 }  // namespace
