@@ -26,9 +26,9 @@ inline constexpr int kLbsRows = 12;
 inline constexpr int kDqsRows = 8;
 inline constexpr int kCorRows = 16;
 
-// LBS on AVX-512 past a two-register permute's reach (more than 32 joints) reads a block's
-// rows as whole matrices instead of permuting or gathering: per vertex and influence, the
-// joint's 3x4 matrix is one
+// LBS on AVX-512 past a two-register permute's reach (more than 32 joints), and on AVX2 past
+// one register's (8), reads a block's rows as whole matrices instead of permuting or
+// gathering: per vertex and influence, the joint's 3x4 matrix is one
 // 64-byte row of `jointMatrices` (16 floats: the 12 of the table above in the same order, then
 // 4 zeros), loaded whole and multiplied by the broadcast weight; the block's 16 blended
 // matrices are then transposed to the lanes' layout. Its cost does not grow with the joint
