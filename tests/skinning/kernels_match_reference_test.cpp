@@ -115,6 +115,24 @@ TEST(KernelsMatchReference, CourseModelsDqs) {
     for (int m = 1; m <= 4; ++m) expectMatches(courseProblem(m), BlendKind::DualQuaternion);
 }
 
+// Model1's smooth, padded weights through the whole-matrix path: given more transforms than
+// it uses (40 and 200, past the permutes), its blocks without a palette are read as whole
+// matrices, the others through their palettes.
+TEST(KernelsMatchReference, Model1WithManyTransformsThroughWholeMatrices) {
+    SKIP_WITHOUT_COURSE_DATA();
+    Problem pb = courseProblem(1);
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    ASSERT_GT(packed.paletteBlockCount(), 0);
+    ASSERT_LT(packed.paletteBlockCount(), packed.blockCount());
+    const AffineList extra = randomRigidTransforms(200, 2.0f, 4);
+    for (int joints : {40, 200}) {
+        Problem more = pb;
+        more.name += " with " + std::to_string(joints) + " transforms";
+        more.transforms.insert(more.transforms.end(), extra.begin(), extra.begin() + (joints - static_cast<int>(pb.transforms.size())));
+        expectMatches(more, BlendKind::LinearBlend);
+    }
+}
+
 // Joint counts on both sides of each fetch path's limit (8, 16, 32, 128 joints) and vertex
 // counts that leave partial blocks and partial SIMD steps.
 TEST(KernelsMatchReference, RandomRigs) {
@@ -142,6 +160,34 @@ TEST(KernelsMatchReference, LongChainThroughPalettes) {
     vertexNormals(c->mesh.positions, c->mesh.triangles, pb.normals);
     const PackedSkin packed(pb.positions, pb.normals, pb.weights);
     EXPECT_EQ(packed.paletteBlockCount(), packed.blockCount());
+    expectMatches(pb, BlendKind::LinearBlend);
+    expectMatches(pb, BlendKind::DualQuaternion);
+}
+
+// Past 32 joints, AVX-512 LBS reads a block either through its palette or as whole matrices
+// (kernel_args.hpp), whichever the packing found cheaper; here both kinds share one call: the first half's blocks use a
+// few neighbouring joints (palettes), the second half's use random ones (whole matrices), with
+// 1 to 8 influences a vertex (padded rows), a partial last block, and 203 joints.
+TEST(KernelsMatchReference, WholeMatricesAndPalettesInOneCall) {
+    constexpr int kJoints = 203, kVertices = 4099;
+    const RandomRig rig = makeRandomRig(kVertices, 1, kJoints, 3);
+    SkinWeights w;
+    std::uint32_t state = 12345;
+    const auto next = [&] { return state = state * 1664525u + 1013904223u; };
+    for (int v = 0; v < kVertices; ++v) {
+        std::vector<std::pair<std::uint32_t, float>> row;
+        const int count = 1 + v % 8;
+        for (int k = 0; k < count; ++k) {
+            const std::uint32_t j = v < kVertices / 2 ? static_cast<std::uint32_t>((v / 16 + k % 3) % kJoints) : next() % kJoints;
+            row.emplace_back(j, 0.1f + static_cast<float>(next() % 1000) / 1000.0f);
+        }
+        w.addRow(row);
+    }
+    normalizeRows(w, 0);
+    Problem pb{"palettes and whole matrices J203", rig.positions, rig.normals, w, randomRigidTransforms(kJoints, 2.0f, 9)};
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    EXPECT_GT(packed.paletteBlockCount(), 0);
+    EXPECT_LT(packed.paletteBlockCount(), packed.blockCount());
     expectMatches(pb, BlendKind::LinearBlend);
     expectMatches(pb, BlendKind::DualQuaternion);
 }

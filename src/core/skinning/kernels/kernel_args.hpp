@@ -32,6 +32,16 @@ inline constexpr int kDqsRows = 8;
 inline constexpr int kCorRows = 16;
 inline constexpr int kCorPaletteJoints = 128;
 
+// LBS on AVX-512 past a two-register permute's reach (more than 32 joints), and on AVX2 past
+// one register's (8), reads a block's rows as whole matrices instead of permuting or
+// gathering: per vertex and influence, the joint's 3x4 matrix is one
+// 64-byte row of `jointMatrices` (16 floats: the 12 of the table above in the same order, then
+// 4 zeros), loaded whole and multiplied by the broadcast weight; the block's 16 blended
+// matrices are then transposed to the lanes' layout. Its cost does not grow with the joint
+// count. (A block with a palette reads the palette: the packing gives one only where it is
+// the cheaper, packed_skin.cpp.) Palettes read their broadcast elements from `jointMatrices`
+// too: a joint's 12 elements at constant offsets, where the table would need a stride each.
+
 enum class KernelMethod : std::uint8_t { LinearBlend, DualQuaternion, CenterOfRotation };
 
 struct KernelArgs {
@@ -54,6 +64,9 @@ struct KernelArgs {
     const float* centers = nullptr;
     const float* table = nullptr;
     int tableStride = 0;
+    // LBS only (always set for it): the same matrices joint by joint, 16 floats each, 64-byte
+    // aligned (above).
+    const float* jointMatrices = nullptr;
     int jointCount = 0;
     std::size_t vertexCount = 0;
     float* outPositions = nullptr;  // vertexCount * 3 floats, x y z per vertex
