@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/io/course/attach_reader.hpp"
+#include "core/io/obj/obj_reader.hpp"
 #include "core/io/text_scanner.hpp"
 
 using namespace marionette;
@@ -119,4 +120,68 @@ TEST(ReaderFastPath, CommentsBelongToTheirOwnLines) {
     ASSERT_TRUE(end.nextLine());
     EXPECT_EQ(end.line(), "3 4 ");
     EXPECT_EQ(end.comment(), "#");
+}
+
+// The .obj reader's one-pass "v x y z" and "f a b c" records (obj_reader.cpp) against the
+// general path: the same mesh written plainly and in forms only the general path reads
+// (exponents, "1//" corners) must give identical meshes, texture coordinates included.
+TEST(ReaderFastPath, ObjRecordsReadTheSameEitherWay) {
+    std::mt19937 rng(9);
+    std::string plain, general;
+    const int vertices = 2000;
+    auto decimal = [&rng] {
+        std::string s = rng() % 2 ? "-" : "";
+        s += std::to_string(rng() % 1000);
+        if (const int fraction = static_cast<int>(rng() % 8); fraction > 0) {
+            s += '.';
+            for (int k = 0; k < fraction; ++k) s += static_cast<char>('0' + rng() % 10);
+        }
+        return s;
+    };
+    for (int v = 0; v < vertices; ++v) {
+        const std::string x = decimal(), y = decimal(), z = decimal();
+        plain += "v " + x + "\t" + y + " " + z + (v % 3 ? "\r\n" : "\n");
+        general += "v " + x + "e0 " + y + "e0 " + z + "e0\n";
+    }
+    plain += "vt 0 0\nvt 1 1\n";
+    general += "vt 0 0\nvt 1 1\n";
+    for (int t = 0; t < 3000; ++t) {
+        const unsigned i = 1 + rng() % vertices, j = 1 + rng() % vertices, k = 1 + rng() % vertices;
+        if (t == 1500) {  // texture coordinates from here on: later plain faces get "no uv" corners
+            plain += "f " + std::to_string(i) + "/1 " + std::to_string(j) + "/2 " + std::to_string(k) + "/1\n";
+            general += "f " + std::to_string(i) + "/1 " + std::to_string(j) + "/2 " + std::to_string(k) + "/1\n";
+            continue;
+        }
+        plain += "f " + std::to_string(i) + " " + std::to_string(j) + "  " + std::to_string(k) + " \n";
+        general += "f " + std::to_string(i) + "// " + std::to_string(j) + "// " + std::to_string(k) + "//\n";
+    }
+    const Mesh p = parseObj(plain, "plain.obj"), g = parseObj(general, "general.obj");
+    ASSERT_EQ(p.positions.size(), std::size_t(vertices));
+    ASSERT_EQ(p.positions.size(), g.positions.size());
+    for (std::size_t v = 0; v < p.positions.size(); ++v) ASSERT_EQ(p.positions[v], g.positions[v]) << v;
+    ASSERT_EQ(p.triangles.size(), 3000u);
+    EXPECT_EQ(p.triangles, g.triangles);
+    EXPECT_EQ(p.uvTriangles, g.uvTriangles);
+    EXPECT_EQ(p.uvs.size(), g.uvs.size());
+    EXPECT_FALSE(p.uvTriangles.empty());
+}
+
+TEST(ReaderFastPath, ObjErrorsStillNameTheLine) {
+    auto expectObjError = [](const std::string& text, int line, const std::string& needle) {
+        try {
+            parseObj(text, "m.obj");
+            ADD_FAILURE() << "expected an error containing '" << needle << "'";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.line(), line) << e.what();
+            EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        }
+    };
+    const std::string three = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    expectObjError(three + "v 1 2\n", 4, "expected 'v x y z', got 2 numbers");
+    expectObjError(three + "v 1 2 abc\n", 4, "'abc' is not a number");
+    expectObjError(three + "f 1 2 0\n", 4, "vertex index 0 (OBJ indices start at 1)");
+    expectObjError(three + "f 1 2 3\nf 1 2 7\nf 1 2 3\n", 5, "vertex index 7 out of range (the file has 3 vertices)");
+    expectObjError(three + "f 1 2 99999999999\n", 4, "out of range");
+    expectObjError(three + "f 1 2\n", 4, "a face needs at least 3 vertices, got 2");
+    expectObjError(three + "f 1 2 x\n", 4, "is not an integer");
 }

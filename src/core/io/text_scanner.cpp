@@ -8,6 +8,10 @@
 #include <limits>
 #include <sstream>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace marionette {
 
 std::string readTextFile(const std::string& path) {
@@ -39,10 +43,32 @@ std::string readTextFile(const std::string& path) {
     return text;
 }
 
+namespace {
+
+// Where the line that starts at pos ends (its '\n', or the text's end). Lines are short (20
+// to 60 characters in the course files), where memchr's call and set-up cost more than the
+// search itself (a tenth of loading Model1): 16 characters at a time with SSE2, inline.
+std::size_t lineEnd(std::string_view text, std::size_t pos) {
+    const char* const begin = text.data();
+    const char* p = begin + pos;
+    const char* const end = begin + text.size();
+#if defined(__SSE2__)
+    const __m128i newline = _mm_set1_epi8('\n');
+    for (; end - p >= 16; p += 16) {
+        const int hits = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), newline));
+        if (hits) return static_cast<std::size_t>(p - begin) + static_cast<std::size_t>(__builtin_ctz(static_cast<unsigned>(hits)));
+    }
+#endif
+    for (; p != end; ++p)
+        if (*p == '\n') break;
+    return static_cast<std::size_t>(p - begin);
+}
+
+}  // namespace
+
 bool TextScanner::nextLine() {
     if (pos_ >= text_.size()) return false;
-    std::size_t end = text_.find('\n', pos_);
-    if (end == std::string_view::npos) end = text_.size();
+    const std::size_t end = lineEnd(text_, pos_);
     const std::size_t start = pos_;
     std::string_view l = text_.substr(start, end - start);
     pos_ = end + 1;
@@ -124,30 +150,36 @@ bool underflows(std::string_view digits) {
 // The common case, [-]digits[.digits] with at most 15 digits, without from_chars: the
 // digits make an integer m < 2^53 and m / 10^k (k <= 15) is one correctly rounded division
 // of two exact doubles, so the result is the same double from_chars would give (Clinger's
-// fast path). False for anything else, which takes the general path.
-bool parseSimpleDecimal(std::string_view f, double& out) {
+// fast path). Null for anything else, which takes the general path. It scans and converts
+// in the same loop, so that a reader's own loop does not first look for the field's end.
+const char* scanSimpleDecimal(const char* p, const char* end, double& out) {
     static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-    std::size_t i = 0;
-    const bool negative = !f.empty() && f[0] == '-';
-    if (negative) ++i;
+    const bool negative = p != end && *p == '-';
+    if (negative) ++p;
     std::uint64_t mantissa = 0;
     int digits = 0, fraction = -1;  // fraction: digits after the point, -1 before it
-    for (; i < f.size(); ++i) {
-        const char c = f[i];
+    for (; p != end && !isFieldSeparator(*p); ++p) {
+        const char c = *p;
         if (c >= '0' && c <= '9') {
             mantissa = mantissa * 10 + static_cast<std::uint64_t>(c - '0');
-            if (++digits > 15) return false;
+            if (++digits > 15) return nullptr;
             if (fraction >= 0) ++fraction;
         } else if (c == '.' && fraction < 0) {
             fraction = 0;
         } else {
-            return false;
+            return nullptr;
         }
     }
-    if (digits == 0) return false;
+    if (digits == 0) return nullptr;
     const double value = static_cast<double>(mantissa) / kPow10[fraction > 0 ? fraction : 0];
     out = negative ? -value : value;
-    return true;
+    return p;
+}
+
+bool parseSimpleDecimal(std::string_view f, double& out) {
+    const char* end = f.data() + f.size();
+    // A separator inside the field (never one from fields()) ends the scan early: not simple.
+    return scanSimpleDecimal(f.data(), end, out) == end;
 }
 
 float TextScanner::parseFloat(std::string_view f, const char* what) const {

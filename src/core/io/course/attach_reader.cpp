@@ -21,17 +21,25 @@ std::string counted(std::size_t n, const char* one, const char* many) { return s
 bool appendPlainRow(std::string_view line, int columns, SkinWeights& w) {
     const std::size_t mark = w.joints.size();
     int column = 0;
-    for (std::size_t i = 0;;) {
-        while (i < line.size() && isFieldSeparator(line[i])) ++i;
-        if (i == line.size()) break;
-        const std::size_t start = i;
-        while (i < line.size() && !isFieldSeparator(line[i])) ++i;
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    for (;;) {
+        while (p != end && isFieldSeparator(*p)) ++p;
+        if (p == end) break;
         double value;
-        if (column == columns || !parseSimpleDecimal(line.substr(start, i - start), value)) {
+        // Most columns of a course file are a lone "0": skip them without converting.
+        if (column != columns && *p == '0' && (p + 1 == end || isFieldSeparator(p[1]))) {
+            ++p;
+            ++column;
+            continue;
+        }
+        const char* next = column == columns ? nullptr : scanSimpleDecimal(p, end, value);
+        if (!next) {
             w.joints.resize(mark);
             w.weights.resize(mark);
             return false;
         }
+        p = next;
         if (static_cast<float>(value) != 0.0f) {
             w.joints.push_back(static_cast<std::uint32_t>(column + 1));
             w.weights.push_back(static_cast<float>(value));

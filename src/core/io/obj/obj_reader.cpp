@@ -50,6 +50,47 @@ std::uint32_t resolveIndex(TextScanner& in, std::string_view field, std::int64_t
     in.fail(std::string(what) + " 0 (OBJ indices start at 1)");
 }
 
+// The common records in one pass, without splitting the line into fields: "v x y z" with
+// three plain decimals, and "f a b c" with three plain 1-based indices (no '/', no sign, at
+// most 9 digits, so never out of range). They give exactly what the general path gives;
+// anything else (more fields, other number forms, a bad value) returns false and takes the
+// general path, which reads it or says what is wrong.
+const char* skipSeparators(const char* p, const char* end) {
+    while (p != end && isFieldSeparator(*p)) ++p;
+    return p;
+}
+
+bool plainVertex(std::string_view line, Vec3& out) {
+    const char* p = line.data() + 2;  // after "v" and one separator
+    const char* const end = line.data() + line.size();
+    double c[3];
+    for (double& x : c) {
+        p = skipSeparators(p, end);
+        if (p == end || !(p = scanSimpleDecimal(p, end, x))) return false;
+    }
+    if (skipSeparators(p, end) != end) return false;
+    out = Vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
+    return true;
+}
+
+bool plainTriangle(std::string_view line, std::uint32_t (&corner)[3]) {
+    const char* p = line.data() + 2;  // after "f" and one separator
+    const char* const end = line.data() + line.size();
+    for (std::uint32_t& index : corner) {
+        p = skipSeparators(p, end);
+        std::uint32_t value = 0;
+        int digits = 0;
+        for (; p != end && !isFieldSeparator(*p); ++p) {
+            const auto d = static_cast<unsigned>(*p - '0');
+            if (d > 9 || ++digits > 9) return false;
+            value = value * 10 + d;
+        }
+        if (value == 0) return false;  // no digits, or index 0: the general path says why
+        index = value;
+    }
+    return skipSeparators(p, end) == end;
+}
+
 // Per-vertex coordinates when the corners of each vertex agree; per corner otherwise.
 void settleUvs(Mesh& mesh, std::vector<Vec2>& pool, std::vector<Triangle>& cornerUvs) {
     bool missing = false;
@@ -105,6 +146,26 @@ ObjContents parseObjContents(std::string_view text, const std::string& source) {
         if (n > start) mesh.parts.push_back({material >= 0 ? out.materialNames[std::size_t(material)] : "", start, n - start, material});
     };
     while (in.nextLine()) {
+        const std::string_view line = in.line();
+        if (line.size() > 2 && isFieldSeparator(line[1])) {
+            Vec3 p;
+            std::uint32_t corner[3];
+            if (line[0] == 'v' && plainVertex(line, p)) {
+                mesh.positions.push_back(p);
+                if (mesh.positions.size() > std::numeric_limits<std::uint32_t>::max() / 2) in.fail("too many vertices");
+                continue;
+            }
+            if (line[0] == 'f' && plainTriangle(line, corner)) {
+                for (std::uint32_t i : corner)
+                    if (i > maxIndex) {
+                        maxIndex = i;
+                        maxIndexLine = in.lineNumber();
+                    }
+                mesh.triangles.push_back({corner[0] - 1, corner[1] - 1, corner[2] - 1});
+                if (anyFaceUv) cornerUvs.push_back({kNoUv, kNoUv, kNoUv});
+                continue;
+            }
+        }
         const auto& f = in.fields();
         if (f.empty()) continue;
         if (f[0] == "v") {
