@@ -6,6 +6,7 @@
 
 #include "core/io/atomic_file.hpp"
 #include "core/io/file_text.hpp"
+#include "core/io/simple_decimal.hpp"
 #include "core/io/text_scanner.hpp"
 
 namespace marionette {
@@ -33,7 +34,7 @@ bool appendPlainRow(std::string_view line, int columns, SkinWeights& w) {
             ++column;
             continue;
         }
-        const char* next = column == columns ? nullptr : scanSimpleDecimal(p, end, value);
+        const char* next = column == columns ? nullptr : scanSimpleDecimalInline(p, end, value);
         if (!next) {
             w.joints.resize(mark);
             w.weights.resize(mark);
