@@ -124,8 +124,8 @@ std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, bool dense) {
     return psd;
 }
 
-// LBS with eight pose-space examples: the RBF weights, the corrected rest mesh, and the
-// skinning of it (args: dense 0/1).
+// LBS with eight pose-space examples: the RBF weights, the corrected blocks of the packed
+// rest mesh, and the skinning of it (args: dense 0/1).
 void Psd8(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
     const auto psd = eightExamples(which, state.range(0) != 0);
@@ -138,11 +138,12 @@ void Psd8(benchmark::State& state, Rig which) {
     SkinOptions options;
     options.pool = &pool(1);
     options.maxThreads = 1;
-    std::vector<Vec3> rest, positions(c->mesh.positions.size()), normals(positions.size());
-    psd->correctedRest(lbs, pose, rest);  // builds the corrections, outside the timing
+    std::vector<Vec3> positions(c->mesh.positions.size()), normals(positions.size());
+    PackedCorrectedRest rest;               // kept between frames, as an Instance keeps it
+    psd->correctedRestPacked(lbs, pose, rest);  // builds the corrections, outside the timing
     for (auto _ : state) {
-        psd->correctedRest(lbs, pose, rest);
-        lbs.skin({*c, m, rest}, {positions, normals}, options);
+        psd->correctedRestPacked(lbs, pose, rest);
+        lbs.skin({*c, m, {}, rest.positions}, {positions, normals}, options);
         benchmark::DoNotOptimize(positions.data());
         benchmark::ClobberMemory();
     }

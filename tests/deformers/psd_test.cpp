@@ -117,6 +117,51 @@ TEST(PoseSpaceDeformer, ReproducesEachExampleUnderEveryMethod) {
     }
 }
 
+// The packed path (what instances use): the same meshes as the Vec3 one under every
+// method, at each example and between them, with the buffer kept from frame to frame,
+// and refilled when another deformer or method used it last.
+TEST(PoseSpaceDeformer, PackedCorrectionsMatchTheVec3Ones) {
+    const CharacterPtr c = arm();
+    const PoseSpaceDeformer psd(c, examples(*c));
+    auto fewer = examples(*c);
+    fewer.resize(2);
+    for (PsdExample& e : fewer)
+        for (Vec3& p : e.target) p += Vec3(0, 0.2f, 0);  // moves every vertex: fills every block
+    const PoseSpaceDeformer other(c, fewer);
+    ASSERT_NE(psd.serial(), other.serial());
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    std::vector<Pose> poses;
+    for (const PsdExample& e : psd.examples()) poses.push_back(e.pose);
+    poses.push_back(elbow(*c, Vec3(0.3f, 0.2f, 0.5f)));
+    poses.push_back(Pose::rest(c->skeleton));
+    PackedCorrectedRest packed;
+    for (const char* id : kMethods) {
+        const SkinningMethod& m = method(id);
+        for (const PoseSpaceDeformer* d : {&other, &psd}) {  // `other` first: psd must refill what it left
+            for (const Pose& pose : poses) {
+                AffineList world, t;
+                forwardKinematics(c->skeleton, pose, world);
+                skinningTransforms(world, c->inverseBinds, t);
+                std::vector<Vec3> rest, viaVec3(c->mesh.positions.size()), viaPacked(viaVec3.size());
+                d->correctedRest(m, pose, rest);
+                m.skin({*c, t, rest}, {viaVec3, {}}, {});
+                d->correctedRestPacked(m, pose, packed);
+                EXPECT_EQ(packed.filledFor, d->serial());
+                m.skin({*c, t, {}, packed.positions}, {viaPacked, {}}, {});
+                EXPECT_LE(maxDistance(viaPacked, viaVec3), 1e-6 * diagonal) << id;
+                const std::size_t at = std::size_t(&pose - poses.data());
+                if (at < d->examples().size())  // an example's pose: its sculpt shows
+                    EXPECT_GT(maxDistance(viaPacked, skinned(*c, m, pose)), 1e-3 * diagonal) << id << " example " << at;
+            }
+        }
+    }
+    // The sparse blocks: a local sculpt leaves blocks without entries, and those keep the rest.
+    const auto& corr = psd.corrections(method("lbs"));
+    const std::size_t blocks = (c->mesh.positions.size() + 15) / 16;
+    EXPECT_LT(corr.blocks.size(), blocks);
+    EXPECT_GT(corr.blocks.size(), 0u);
+}
+
 TEST(PoseSpaceDeformer, ChangesNothingAtRest) {
     const CharacterPtr c = arm();
     const PoseSpaceDeformer psd(c, examples(*c));

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "core/error.hpp"
@@ -10,6 +11,8 @@
 #include "core/io/pose_file.hpp"
 #include "core/pose/forward_kinematics.hpp"
 #include "core/psd/psd_file.hpp"
+#include "core/skinning/kernels/kernel_args.hpp"
+#include "core/skinning/packed_skin.hpp"
 
 namespace marionette {
 
@@ -34,10 +37,40 @@ double gaussian(double distance, double width) { return std::exp(-(distance * di
 
 std::string where(const PsdExample& e) { return e.line > 0 ? "line " + std::to_string(e.line) : e.source; }
 
+// PackedSkin's layout: blocks of 16 vertices, a row of x's, one of y's, one of z's.
+constexpr std::size_t kPackedLanes = skinning_detail::kBlock;
+constexpr std::size_t kPackedBlockFloats = 3 * kPackedLanes;
+
+// sum += w * delta over a block's 48 floats: contiguous, so the compiler vectorizes it.
+void accumulate(float* __restrict sum, float w, const float* __restrict delta) {
+    for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * delta[c];
+}
+
+// out block = rest block + sum of its entries' weighted deltas, for each corrected block.
+// Compiled for AVX-512, AVX2 and the baseline, picked once per call by the CPU (a block's
+// 48 floats are 3 AVX-512 registers: a frame is a few FMAs per corrected vertex).
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void addBlockCorrections(
+    std::size_t count, const std::uint32_t* blocks, const std::uint32_t* entries, const std::uint32_t* example,
+    const float* deltas, const float* weights, const float* rest, float* out) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t o = std::size_t(blocks[i]) * kPackedBlockFloats;
+        float sum[kPackedBlockFloats];
+        for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] = rest[o + c];
+        for (std::uint32_t r = entries[i]; r < entries[i + 1]; ++r) {
+            const float w = weights[example[r]];
+            const float* d = deltas + kPackedBlockFloats * std::size_t(r);
+            for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * d[c];
+        }
+        for (std::size_t c = 0; c < kPackedBlockFloats; ++c) out[o + c] = sum[c];
+    }
+}
+
+std::atomic<std::uint64_t> nextSerial{1};
+
 }  // namespace
 
 PoseSpaceDeformer::PoseSpaceDeformer(CharacterPtr character, std::vector<PsdExample> examples, std::vector<int> joints)
-    : character_(std::move(character)), examples_(std::move(examples)), joints_(std::move(joints)) {
+    : character_(std::move(character)), examples_(std::move(examples)), joints_(std::move(joints)), serial_(nextSerial++) {
     const Character& c = *character_;
     const Skeleton& skeleton = c.skeleton;
     if (examples_.empty()) throw std::invalid_argument("pose-space deformation needs at least one example");
@@ -110,16 +143,32 @@ void PoseSpaceDeformer::correctedRest(const SkinningMethod& method, const Pose& 
     const Corrections& corr = corrections(method);
     thread_local std::vector<double> weights;
     exampleWeights(pose, weights);
-    const std::size_t k = weights.size();
-    thread_local std::vector<float> w;
-    w.assign(weights.begin(), weights.end());
     out = character_->mesh.positions;
-    for (std::size_t i = 0; i < corr.vertices.size(); ++i) {
-        const Vec3* d = corr.deltas.data() + i * k;
-        Vec3 sum = Vec3::Zero();
-        for (std::size_t e = 0; e < k; ++e) sum += w[e] * d[e];
-        out[corr.vertices[i]] += sum;
+    const std::size_t n = out.size();
+    for (std::size_t i = 0; i < corr.blocks.size(); ++i) {
+        float sum[kPackedBlockFloats] = {};
+        for (std::uint32_t r = corr.blockEntries[i]; r < corr.blockEntries[i + 1]; ++r)
+            accumulate(sum, float(weights[corr.entryExample[r]]), corr.entryDeltas.data() + kPackedBlockFloats * std::size_t(r));
+        const std::size_t v0 = std::size_t(corr.blocks[i]) * kPackedLanes;
+        for (std::size_t l = 0; l < kPackedLanes && v0 + l < n; ++l)
+            out[v0 + l] += Vec3(sum[l], sum[kPackedLanes + l], sum[2 * kPackedLanes + l]);
     }
+}
+
+void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const Pose& pose, PackedCorrectedRest& out) const {
+    const Corrections& corr = corrections(method);
+    const std::vector<float>& rest = packedSkin(*character_)->positions();
+    if (out.filledFor != serial_ || out.method != &method || out.positions.size() != rest.size()) {
+        out.positions = rest;  // once: the blocks no example moves stay the rest
+        out.filledFor = serial_;
+        out.method = &method;
+    }
+    thread_local std::vector<double> weights;
+    thread_local std::vector<float> w;
+    exampleWeights(pose, weights);
+    w.assign(weights.begin(), weights.end());
+    addBlockCorrections(corr.blocks.size(), corr.blocks.data(), corr.blockEntries.data(), corr.entryExample.data(),
+                        corr.entryDeltas.data(), w.data(), rest.data(), out.positions.data());
 }
 
 const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const SkinningMethod& method) const {
@@ -167,9 +216,26 @@ const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const Skinn
     for (std::size_t v = 0; v < n; ++v) {
         bool moves = false;
         for (std::size_t e = 0; e < k; ++e) moves = moves || dense[v * k + e].norm() > keep;
-        if (!moves) continue;
-        result->vertices.push_back(static_cast<std::uint32_t>(v));
-        result->deltas.insert(result->deltas.end(), dense.begin() + v * k, dense.begin() + (v + 1) * k);
+        if (moves) result->vertices.push_back(static_cast<std::uint32_t>(v));
+    }
+    // By blocks of the packed layout, each example only where it moves a vertex.
+    for (std::size_t b = 0; b * kPackedLanes < n; ++b) {
+        const std::size_t v0 = b * kPackedLanes, v1 = std::min(n, v0 + kPackedLanes);
+        for (std::size_t e = 0; e < k; ++e) {
+            bool moves = false;
+            for (std::size_t v = v0; v < v1; ++v) moves = moves || dense[v * k + e].norm() > keep;
+            if (!moves) continue;
+            if (result->blocks.empty() || result->blocks.back() != b) {
+                result->blocks.push_back(static_cast<std::uint32_t>(b));
+                result->blockEntries.push_back(result->blockEntries.back());
+            }
+            ++result->blockEntries.back();
+            result->entryExample.push_back(static_cast<std::uint32_t>(e));
+            const std::size_t at = result->entryDeltas.size();
+            result->entryDeltas.resize(at + kPackedBlockFloats, 0.0f);
+            for (std::size_t v = v0; v < v1; ++v)
+                for (int c = 0; c < 3; ++c) result->entryDeltas[at + c * kPackedLanes + (v - v0)] = dense[v * k + e][c];
+        }
     }
     result->unreachable = static_cast<int>(std::count(singular.begin(), singular.end(), 1));
     slot = std::move(result);

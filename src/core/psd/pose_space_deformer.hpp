@@ -16,9 +16,15 @@
 // poses in between blend smoothly and poses far from all of them fall back to the base
 // method. The kernel's width is the mean distance from each center to its nearest other.
 //
-// The result feeds any method through SkinningInputs::restPositions.
+// The result feeds any method through SkinningInputs::restPositions, or, cheaper, through
+// SkinningInputs::packedRestPositions (correctedRestPacked): the corrections are kept by
+// blocks of the PackedSkin layout, each with only the examples that move it, and a frame
+// rewrites only those blocks of a buffer that keeps the rest everywhere else, so a frame
+// costs the RBF weights and a few FMAs per corrected vertex and example, not a pass over
+// the mesh.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,6 +32,7 @@
 #include <vector>
 
 #include "core/pose/pose.hpp"
+#include "core/psd/packed_corrected_rest.hpp"
 #include "core/rig/character.hpp"
 #include "core/skinning/skinning_method.hpp"
 
@@ -56,13 +63,25 @@ public:
     void exampleWeights(const Pose& pose, std::vector<double>& out) const;
     // The rest mesh corrected for `pose`, for skinning with `method`.
     void correctedRest(const SkinningMethod& method, const Pose& pose, std::vector<Vec3>& out) const;
+    // The same in the PackedSkin layout, into a buffer kept between frames (see above); the
+    // same values as correctedRest up to float rounding of the sums.
+    void correctedRestPacked(const SkinningMethod& method, const Pose& pose, PackedCorrectedRest& out) const;
+    // Unique among the deformers of this process (a freed one's address may be reused).
+    std::uint64_t serial() const { return serial_; }
 
     // The examples' corrections under a method (computed on first use), sparse: only the
     // vertices some example moves.
     struct Corrections {
         std::vector<std::uint32_t> vertices;
-        std::vector<Vec3> deltas;  // vertices.size() x examples, vertex by vertex
         int unreachable = 0;       // vertices whose transform is singular somewhere (corrected in the least-squares sense)
+        // The same by blocks of the PackedSkin layout (16 vertices; x row, y row, z row):
+        // block blocks[i] has entries [blockEntries[i], blockEntries[i + 1]), entry r being
+        // example entryExample[r]'s 48 floats at entryDeltas[48 r]. An example whose
+        // corrections of a block are all within rounding (the `vertices` threshold) has no
+        // entry there: a local sculpt costs only the blocks it touches.
+        std::vector<std::uint32_t> blocks, blockEntries{0};
+        std::vector<std::uint32_t> entryExample;
+        std::vector<float> entryDeltas;
     };
     const Corrections& corrections(const SkinningMethod& method) const;
 
@@ -75,6 +94,7 @@ private:
     std::vector<Eigen::VectorXd> centers_;  // the rest pose first, then each example
     Eigen::MatrixXd cardinal_;              // row c: center c's kernel value -> each example's weight
     double width_ = 1;
+    std::uint64_t serial_ = 0;
 
     mutable std::mutex mutex_;
     mutable std::map<const SkinningMethod*, std::unique_ptr<Corrections>> corrections_;

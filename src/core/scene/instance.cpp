@@ -49,19 +49,18 @@ Instance::Skinned& Instance::skinned(const SkinningMethod& m, bool withNormals) 
     Skinned* entry = nullptr;
     for (Skinned& s : skinned_)
         if (s.method == &m) entry = &s;
-    if (!entry) entry = &skinned_.emplace_back(Skinned{&m, 0, false, {}, {}});
+    if (!entry) entry = &skinned_.emplace_back(Skinned{&m, 0, false, {}, {}, {}});
     if (entry->revision != revision_ || (withNormals && !entry->withNormals)) {
         // Once normals are asked for, every later update skins them too.
         entry->withNormals = entry->withNormals || withNormals;
         entry->positions.resize(character_->mesh.positions.size());
         entry->normals.resize(entry->withNormals ? entry->positions.size() : 0);
-        std::span<const Vec3> rest;
-        thread_local std::vector<Vec3> corrected;
+        std::span<const float> rest;
         if (correctives_) {
-            correctives_->correctedRest(m, pose_, corrected);
-            rest = corrected;
+            correctives_->correctedRestPacked(m, pose_, entry->correctedRest);
+            rest = entry->correctedRest.positions;
         }
-        m.skin({*character_, skinTransforms(), rest}, {entry->positions, entry->normals}, {});
+        m.skin({*character_, skinTransforms(), {}, rest}, {entry->positions, entry->normals}, {});
         entry->revision = revision_;
     }
     return *entry;

@@ -17,6 +17,7 @@
 
 #include "core/anim/clip.hpp"
 #include "core/pose/pose.hpp"
+#include "core/psd/packed_corrected_rest.hpp"
 #include "core/rig/character.hpp"
 #include "core/scene/instance_source.hpp"
 #include "core/scene/placement.hpp"
@@ -95,6 +96,7 @@ private:
         std::uint64_t revision = 0;
         bool withNormals = false;
         std::vector<Vec3> positions, normals;
+        PackedCorrectedRest correctedRest;  // the correctives' rest mesh, kept between poses
     };
     Skinned& skinned(const SkinningMethod& m, bool withNormals) const;
 

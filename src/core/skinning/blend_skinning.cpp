@@ -7,6 +7,10 @@ namespace marionette {
 void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options,
                    std::span<const float> centers) {
     const auto packed = packedSkin(in.character);
+    if (!in.packedRestPositions.empty()) {  // already packed (skinPacked checks the size)
+        skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options, in.packedRestPositions, centers);
+        return;
+    }
     if (in.restPositions.empty() || in.restPositions.data() == in.character.mesh.positions.data()) {
         skinPacked(*packed, blend, in.skinTransforms, out.positions, out.normals, options, {}, centers);
         return;

@@ -1,5 +1,6 @@
 // The deformer shared by the kernel-backed methods (LBS, DQS, CoR): the character's cached
-// PackedSkin through skinPacked, with replacement rest positions packed on the fly.
+// PackedSkin through skinPacked, with replacement rest positions packed on the fly (or
+// taken as they are when they come packed).
 #pragma once
 
 #include "core/skinning/skinning_method.hpp"

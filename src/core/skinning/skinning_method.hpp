@@ -29,6 +29,11 @@ struct SkinningInputs {
     const Character& character;
     std::span<const Affine> skinTransforms;  // M_j = T_j * B_j^-1, one per joint
     std::span<const Vec3> restPositions;     // empty: the character's own rest mesh
+    // Or replacement rest positions already in the character's PackedSkin layout
+    // (PackedSkin::packPositions): the kernel-backed methods read them as they are, with no
+    // pass over the mesh to pack them (PoseSpaceDeformer::correctedRestPacked rewrites only
+    // the blocks its examples move). When given, restPositions is ignored.
+    std::span<const float> packedRestPositions = {};
 };
 
 struct SkinningOutputs {
