@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <immintrin.h>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -116,16 +117,22 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
         const float len2 = nx[l] * nx[l] + ny[l] * ny[l] + nz[l] * nz[l];
-        const bool okNormal = len2 > 0.0f && len2 <= 3.0e38f;  // false for NaN too
-        const float invN = 1.0f / __builtin_sqrtf(okNormal ? len2 : 1.0f);
+        // No branch may be left in this loop, or GCC does not vectorize it at all ("control
+        // flow in loop"): `ok ? x : 1` under the square root let it skip the multiplies by
+        // 1 / sqrt(1) with a jump around a call it cannot if-convert. Taking the least
+        // positive float instead (a select, nothing to fold) leaves every lane that is ok unchanged
+        // (the others are rebuilt by frameFallback below whatever they hold).
+        const int okNormal = (len2 > 0.0f) & (len2 <= 3.0e38f);  // false for NaN too
+        constexpr float kLeast = std::numeric_limits<float>::denorm_min();
+        const float invN = 1.0f / __builtin_sqrtf(len2 > kLeast ? len2 : kLeast);
         const float n0 = nx[l] * invN, n1 = ny[l] * invN, n2 = nz[l] * invN;
         const int w = a.vertexWelded[o + l], f = a.firstNeighbor[o + l];
         const float e0 = a.sx[f] - a.sx[w], e1 = a.sy[f] - a.sy[w], e2 = a.sz[f] - a.sz[w];
         const float dn = n0 * e0 + n1 * e1 + n2 * e2;
         float t0 = e0 - dn * n0, t1 = e1 - dn * n1, t2 = e2 - dn * n2;
         const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0 * e0 + e1 * e1 + e2 * e2;
-        const bool okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
-        const float invT = 1.0f / __builtin_sqrtf(okTangent ? tt : 1.0f);
+        const int okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
+        const float invT = 1.0f / __builtin_sqrtf(tt > kLeast ? tt : kLeast);
         t0 *= invT, t1 *= invT, t2 *= invT;
         const float b0 = n1 * t2 - n2 * t1, b1 = n2 * t0 - n0 * t2, b2 = n0 * t1 - n1 * t0;
         const float d0 = a.dx[o + l], d1 = a.dy[o + l], d2 = a.dz[o + l];
@@ -136,7 +143,7 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         qx[l] = m0 * t0 + m1 * b0 + m2 * n0;
         qy[l] = m0 * t1 + m1 * b1 + m2 * n1;
         qz[l] = m0 * t2 + m1 * b2 + m2 * n2;
-        ok[l] = okNormal && okTangent;
+        ok[l] = okNormal & okTangent;
     }
     const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, a.vertexCount - o));
     for (int l = 0; l < lanes; ++l) {
