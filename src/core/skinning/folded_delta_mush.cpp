@@ -41,6 +41,7 @@ struct FrameArgs {
     float *fx, *fy, *fz;  // unnormalized face normals (whole blocks)
     // frames
     const std::int32_t *vertexWelded, *firstNeighbor;
+    const std::int32_t* slotVertex;  // the vertex each lane writes
     const std::uint32_t* fanRow;
     const std::int32_t* fan;
     const float *dx, *dy, *dz, *mx, *my, *mz;
@@ -155,10 +156,11 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
             px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
         }
-        float* out = a.outPositions + 3 * (o + l);
+        const std::size_t v = std::size_t(a.slotVertex[o + l]);
+        float* out = a.outPositions + 3 * v;
         out[0] = px[l], out[1] = py[l], out[2] = pz[l];
         if (a.outNormals) {
-            float* on = a.outNormals + 3 * (o + l);
+            float* on = a.outNormals + 3 * v;
             on[0] = qx[l], on[1] = qy[l], on[2] = qz[l];
         }
     }
@@ -399,35 +401,44 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     std::vector<Vec3> restNormals;
     vertexNormals(mesh.positions, mesh.triangles, restNormals);
 
-    // Vertices: welded vertex, first neighbor, fan, delta, normal.
+    // Vertices in slots: within each window of kSortWindow, sorted by fan size, so that a
+    // block's fan rows pad little (Model1: 7.7 rows a block in mesh order for a mean fan of
+    // 6.0) while the gathers stay near each other (the window keeps the mesh's locality).
+    // Per slot: its vertex, welded vertex, first neighbor, fan, delta, normal.
+    constexpr std::size_t kSortWindow = 64 * kLanes;
+    auto fanSize = [&](std::size_t v) { return d.fanOffsets_[d.welded_[v] + 1] - d.fanOffsets_[d.welded_[v]]; };
     const std::size_t vertexBlocks = blocksOf(n), paddedVertices = vertexBlocks * kLanes;
+    slotVertex_.assign(paddedVertices, 0);
+    for (std::size_t v = 0; v < n; ++v) slotVertex_[v] = static_cast<std::int32_t>(v);
+    for (std::size_t s0 = 0; s0 < n; s0 += kSortWindow)
+        std::stable_sort(slotVertex_.begin() + s0, slotVertex_.begin() + std::min(n, s0 + kSortWindow),
+                         [&](std::int32_t u, std::int32_t v) { return fanSize(u) > fanSize(v); });
     vertexWelded_.assign(paddedVertices, 0);
     firstNeighbor_.assign(paddedVertices, 0);
     for (auto* v : {&dx_, &dy_, &dz_, &nx_, &ny_, &nz_}) v->assign(paddedVertices, 0.0f);
-    for (std::size_t v = 0; v < n; ++v) {
+    for (std::size_t s = 0; s < n; ++s) {
+        const std::size_t v = std::size_t(slotVertex_[s]);
         const std::uint32_t w = d.welded_[v];
-        vertexWelded_[v] = static_cast<std::int32_t>(w);
-        firstNeighbor_[v] = static_cast<std::int32_t>(d.offsets_[w + 1] > d.offsets_[w] ? d.neighbors_[d.offsets_[w]] : w);
+        vertexWelded_[s] = static_cast<std::int32_t>(w);
+        firstNeighbor_[s] = static_cast<std::int32_t>(d.offsets_[w + 1] > d.offsets_[w] ? d.neighbors_[d.offsets_[w]] : w);
         const DeltaMush::Frame& f = restFrames_[w];
         const Vec3 delta = mesh.positions[v] - Vec3(p[4 * w], p[4 * w + 1], p[4 * w + 2]);
-        dx_[v] = f.tangent.dot(delta), dy_[v] = f.bitangent.dot(delta), dz_[v] = f.normal.dot(delta);
+        dx_[s] = f.tangent.dot(delta), dy_[s] = f.bitangent.dot(delta), dz_[s] = f.normal.dot(delta);
         const Vec3& rn = restNormals[v];
-        nx_[v] = f.tangent.dot(rn), ny_[v] = f.bitangent.dot(rn), nz_[v] = f.normal.dot(rn);
+        nx_[s] = f.tangent.dot(rn), ny_[s] = f.bitangent.dot(rn), nz_[s] = f.normal.dot(rn);
     }
     fanRow_.assign(1, 0);
     for (std::size_t b = 0; b < vertexBlocks; ++b) {
         std::uint32_t widest = 0;
-        for (std::size_t v = b * kLanes; v < std::min(n, (b + 1) * kLanes); ++v) {
-            const std::uint32_t w = d.welded_[v];
-            widest = std::max(widest, d.fanOffsets_[w + 1] - d.fanOffsets_[w]);
-        }
+        for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s)
+            widest = std::max(widest, fanSize(std::size_t(slotVertex_[s])));
         const std::size_t first = fanRow_.back();
         fanRow_.push_back(static_cast<std::uint32_t>(first + widest));
         fan_.resize((first + widest) * kLanes, static_cast<std::int32_t>(triangleCount_));  // a zero normal
-        for (std::size_t v = b * kLanes; v < std::min(n, (b + 1) * kLanes); ++v) {
-            const std::uint32_t w = d.welded_[v];
+        for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s) {
+            const std::uint32_t w = d.welded_[std::size_t(slotVertex_[s])];
             for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k)
-                fan_[(first + k - d.fanOffsets_[w]) * kLanes + (v - b * kLanes)] =
+                fan_[(first + k - d.fanOffsets_[w]) * kLanes + (s - b * kLanes)] =
                     static_cast<std::int32_t>(d.fanTriangles_[k]);
         }
     }
@@ -479,6 +490,7 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     a.ta = ta_.data(), a.tb = tb_.data(), a.tc = tc_.data();
     a.fx = faces.data(), a.fy = a.fx + trianglesPadded, a.fz = a.fy + trianglesPadded;
     a.vertexWelded = vertexWelded_.data(), a.firstNeighbor = firstNeighbor_.data();
+    a.slotVertex = slotVertex_.data();
     a.fanRow = fanRow_.data(), a.fan = fan_.data();
     a.dx = dx_.data(), a.dy = dy_.data(), a.dz = dz_.data();
     a.mx = nx_.data(), a.my = ny_.data(), a.mz = nz_.data();
@@ -491,12 +503,13 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
         std::vector<float>& delta = deltaBuffer;
         const std::size_t padded = dx_.size();
         delta.assign(3 * padded, 0.0f);
-        for (std::size_t v = 0; v < n; ++v) {
+        for (std::size_t s = 0; s < n; ++s) {
+            const std::size_t v = std::size_t(slotVertex_[s]);
             const DeltaMush::Frame& r = restFrames_[mush_->welded_[v]];
             const Vec3& o = restOffsets[v];
-            delta[v] = dx_[v] + r.tangent.dot(o);
-            delta[padded + v] = dy_[v] + r.bitangent.dot(o);
-            delta[2 * padded + v] = dz_[v] + r.normal.dot(o);
+            delta[s] = dx_[s] + r.tangent.dot(o);
+            delta[padded + s] = dy_[s] + r.bitangent.dot(o);
+            delta[2 * padded + s] = dz_[s] + r.normal.dot(o);
         }
         a.dx = delta.data(), a.dy = a.dx + padded, a.dz = a.dy + padded;
     }

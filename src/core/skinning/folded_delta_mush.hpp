@@ -70,9 +70,10 @@ private:
     // Triangles in welded vertices, padded to whole blocks (and one block more) with
     // (0, 0, 0), whose normal is zero: the fans' padding points at the first of them.
     std::vector<std::int32_t> ta_, tb_, tc_;
-    // Per vertex, in blocks of 16 as well: its welded vertex, that one's first neighbor
+    // Per vertex, in blocks of 16 as well, in slots (slotVertex_: slot -> vertex, sorted
+    // by fan size within windows of 1024): its welded vertex, that one's first neighbor
     // (itself when it has none), its fan (rows as in the blend), delta and rest normal.
-    std::vector<std::int32_t> vertexWelded_, firstNeighbor_;
+    std::vector<std::int32_t> slotVertex_, vertexWelded_, firstNeighbor_;
     std::vector<std::uint32_t> fanRow_;
     std::vector<std::int32_t> fan_;
     std::vector<float> dx_, dy_, dz_, nx_, ny_, nz_;
