@@ -150,8 +150,9 @@ TEST(PoseSpaceDeformer, PackedCorrectionsMatchTheVec3Ones) {
                 m.skin({*c, t, {}, packed.positions}, {viaPacked, {}}, {});
                 EXPECT_LE(maxDistance(viaPacked, viaVec3), 1e-6 * diagonal) << id;
                 const std::size_t at = std::size_t(&pose - poses.data());
-                if (at < d->examples().size())  // an example's pose: its sculpt shows
+                if (at < d->examples().size()) {  // an example's pose: its sculpt shows
                     EXPECT_GT(maxDistance(viaPacked, skinned(*c, m, pose)), 1e-3 * diagonal) << id << " example " << at;
+                }
             }
         }
     }
