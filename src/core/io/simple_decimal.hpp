@@ -1,6 +1,7 @@
-// scanSimpleDecimal (text_scanner.hpp) as an inline function, for the readers' hot loops
-// (.obj vertices, .attach rows): a call per number cost about a twentieth of loading Model1.
-// Only the readers' .cpp files include it, so that changing it rebuilds three files.
+// parseSimpleDecimal's fast path (text_scanner.hpp) on the field that starts at p and ends
+// at the next separator or at end, inline for the readers' hot loops (.obj vertices, .attach
+// rows): a call per number cost about a twentieth of loading Model1. Only the readers' .cpp
+// files include it, so that changing it rebuilds three files.
 #pragma once
 
 #include <cstdint>
@@ -14,7 +15,7 @@ namespace marionette {
 // of two exact doubles, so the result is the same double from_chars would give (Clinger's
 // fast path). Null for anything else, which takes the general path. It scans and converts
 // in the same loop, so that a reader's own loop does not first look for the field's end.
-inline const char* scanSimpleDecimalInline(const char* p, const char* end, double& out) {
+inline const char* scanSimpleDecimal(const char* p, const char* end, double& out) {
     static constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
     const bool negative = p != end && *p == '-';
     if (negative) ++p;

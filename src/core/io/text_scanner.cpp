@@ -149,12 +149,10 @@ bool underflows(std::string_view digits) {
 
 }  // namespace
 
-const char* scanSimpleDecimal(const char* p, const char* end, double& out) { return scanSimpleDecimalInline(p, end, out); }
-
 bool parseSimpleDecimal(std::string_view f, double& out) {
     const char* end = f.data() + f.size();
     // A separator inside the field (never one from fields()) ends the scan early: not simple.
-    return scanSimpleDecimalInline(f.data(), end, out) == end;
+    return scanSimpleDecimal(f.data(), end, out) == end;
 }
 
 float TextScanner::parseFloat(std::string_view f, const char* what) const {

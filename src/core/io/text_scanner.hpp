@@ -61,10 +61,7 @@ bool parseSimpleDecimal(std::string_view field, double& out);
 inline bool isFieldSeparator(char c) {
     return c == ' ' || static_cast<unsigned char>(c - '\t') <= static_cast<unsigned char>('\r' - '\t');
 }
-// The same fast path on the field that starts at p and ends at the next separator or at
-// end: returns where it ended, or null when the field is not such a decimal (out is then
-// unspecified). Readers scan a line with it in one pass, without splitting it first.
-const char* scanSimpleDecimal(const char* p, const char* end, double& out);
+// The same fast path, scanning a line in place: scanSimpleDecimal in io/simple_decimal.hpp.
 
 // For messages: the field, cut short when it is huge.
 std::string quoted(std::string_view field);

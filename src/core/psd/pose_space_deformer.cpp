@@ -11,7 +11,6 @@
 #include "core/io/pose_file.hpp"
 #include "core/pose/forward_kinematics.hpp"
 #include "core/psd/psd_file.hpp"
-#include "core/skinning/kernels/kernel_args.hpp"
 #include "core/skinning/packed_skin.hpp"
 
 namespace marionette {
@@ -38,7 +37,7 @@ double gaussian(double distance, double width) { return std::exp(-(distance * di
 std::string where(const PsdExample& e) { return e.line > 0 ? "line " + std::to_string(e.line) : e.source; }
 
 // PackedSkin's layout: blocks of 16 vertices, a row of x's, one of y's, one of z's.
-constexpr std::size_t kPackedLanes = skinning_detail::kBlock;
+constexpr std::size_t kPackedLanes = PackedSkin::kBlockVertices;
 constexpr std::size_t kPackedBlockFloats = 3 * kPackedLanes;
 
 // sum += w * delta over a block's 48 floats: contiguous, so the compiler vectorizes it.

@@ -11,6 +11,7 @@
 namespace marionette {
 
 using skinning_detail::kBlock;
+static_assert(PackedSkin::kBlockVertices == kBlock, "the public block size is the kernels' lane count");
 
 namespace {
 

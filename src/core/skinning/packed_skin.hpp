@@ -33,6 +33,10 @@ namespace marionette {
 
 class PackedSkin {
 public:
+    // Vertices a block holds (the kernels' lane count, kernels/kernel_args.hpp's kBlock),
+    // for code outside the skinning module that lays data out block by block (PSD).
+    static constexpr int kBlockVertices = 16;
+
     PackedSkin() = default;
     // normals: one per vertex (normalized here), or empty for a positions-only skin.
     // Throws std::invalid_argument when the sizes disagree.

@@ -34,7 +34,7 @@ bool appendPlainRow(std::string_view line, int columns, SkinWeights& w) {
             ++column;
             continue;
         }
-        const char* next = column == columns ? nullptr : scanSimpleDecimalInline(p, end, value);
+        const char* next = column == columns ? nullptr : scanSimpleDecimal(p, end, value);
         if (!next) {
             w.joints.resize(mark);
             w.weights.resize(mark);

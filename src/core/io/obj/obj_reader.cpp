@@ -67,7 +67,7 @@ bool plainVertex(std::string_view line, Vec3& out) {
     double c[3];
     for (double& x : c) {
         p = skipSeparators(p, end);
-        if (p == end || !(p = scanSimpleDecimalInline(p, end, x))) return false;
+        if (p == end || !(p = scanSimpleDecimal(p, end, x))) return false;
     }
     if (skipSeparators(p, end) != end) return false;
     out = Vec3(static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]));
