@@ -2,7 +2,7 @@
 // back in the smoothed surface's frames. Smooth, artist-friendly bends and twists, no
 // candy-wrapper kinks; CPU only (delta_mush.hpp).
 #include "core/skinning/folded_delta_mush.hpp"
-#include "core/skinning/kernels/kernel_args.hpp"
+#include "core/skinning/packed_skin.hpp"
 #include "core/skinning/skinning_method.hpp"
 
 #include <stdexcept>
@@ -21,17 +21,8 @@ void skinDeltaMush(const SkinningInputs& in, const SkinningOutputs& out, const S
     std::span<const Vec3> offsets;
     const auto& rest = in.character.mesh.positions;
     if (!in.packedRestPositions.empty()) {
-        // PackedSkin's layout (packPositions): blocks of 16 vertices, x row, y row, z row.
-        constexpr std::size_t lanes = skinning_detail::kBlock;
-        const std::size_t blocks = (rest.size() + lanes - 1) / lanes;
-        if (in.packedRestPositions.size() != 3 * lanes * blocks)
-            throw std::invalid_argument("skin: " + std::to_string(in.packedRestPositions.size()) +
-                                        " packed rest coordinates for " + std::to_string(rest.size()) + " vertices");
-        offsetBuffer.resize(rest.size());
-        for (std::size_t v = 0; v < rest.size(); ++v) {
-            const float* p = in.packedRestPositions.data() + (v / lanes) * 3 * lanes + v % lanes;
-            offsetBuffer[v] = Vec3(p[0], p[lanes], p[2 * lanes]) - rest[v];
-        }
+        packedSkin(in.character)->unpackPositions(in.packedRestPositions, offsetBuffer);
+        for (std::size_t v = 0; v < rest.size(); ++v) offsetBuffer[v] -= rest[v];
         offsets = offsetBuffer;
     } else if (!in.restPositions.empty() && in.restPositions.data() != rest.data()) {
         if (in.restPositions.size() != rest.size())

@@ -128,6 +128,17 @@ void PackedSkin::packPositions(std::span<const Vec3> positions, std::vector<floa
     for (int v = 0; v < vertexCount_; ++v) putSoA(out, v, positions[v]);
 }
 
+void PackedSkin::unpackPositions(std::span<const float> packed, std::vector<Vec3>& out) const {
+    if (packed.size() != positions_.size())
+        throw std::invalid_argument("PackedSkin: " + std::to_string(packed.size()) + " packed coordinates for " +
+                                    std::to_string(vertexCount_) + " vertices");
+    out.resize(static_cast<std::size_t>(vertexCount_));
+    for (int v = 0; v < vertexCount_; ++v) {
+        const float* p = packed.data() + static_cast<std::size_t>(v / kBlock) * 3 * kBlock + v % kBlock;
+        out[static_cast<std::size_t>(v)] = Vec3(p[0], p[kBlock], p[2 * kBlock]);
+    }
+}
+
 std::size_t PackedSkin::bytesPerCall(bool withNormals, bool linearBlend) const {
     const std::size_t perVertexSet = positions_.size() * sizeof(float);  // one packed x, y, z set
     const std::size_t output = static_cast<std::size_t>(vertexCount_) * 3 * sizeof(float);

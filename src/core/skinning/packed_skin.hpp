@@ -47,6 +47,9 @@ public:
     // Positions (one per vertex, in mesh order) in the packed layout that skinPacked's
     // restPositions takes. `out` is resized; its padding lanes are zero.
     void packPositions(std::span<const Vec3> positions, std::vector<float>& out) const;
+    // The inverse: positions in mesh order from that layout. Throws std::invalid_argument
+    // when `packed` is not this skin's size.
+    void unpackPositions(std::span<const float> packed, std::vector<Vec3>& out) const;
 
     int vertexCount() const { return vertexCount_; }
     int blockCount() const { return static_cast<int>(blockRow_.size()) - 1; }

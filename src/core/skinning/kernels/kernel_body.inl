@@ -24,14 +24,6 @@ namespace {
 using marionette::skinning_detail::KernelArgs;
 using marionette::skinning_detail::kBlock;
 
-// Whether LBS blends this block's rows as whole matrices (kernel_args.hpp): only where the
-// fetch policy F can (AVX-512 and AVX2 past their permutes) and the block has no palette.
-template <class F>
-bool blendsWholeMatrices(bool hasPalette) {
-    if constexpr (requires { F::kBlendsWholeMatrices; }) return !hasPalette;
-    return false;
-}
-
 // LBS: blend the 3x4 matrices, then transform the bind position (and the normal by the
 // blended linear part, renormalized).
 template <class S, class F, bool kNormals>
@@ -47,9 +39,7 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             if (firstVertex + s >= a.vertexCount) break;
             V m[12];
             for (V& e : m) e = S::zero();
-            if (blendsWholeMatrices<F>(p0 != p1)) {
-                if constexpr (requires(V* out) { F::blendWholeMatrices(a, r0, r1, s, out); }) F::blendWholeMatrices(a, r0, r1, s, m);
-            } else if (p0 != p1) {
+            if (p0 != p1) {
                 // The block's palette: every lane blends each palette joint's matrix, broadcast,
                 // by its own weight (0 where the lane's vertex does not use that joint).
                 // The joint's 12 elements are neighbours in jointMatrices: constant offsets.
@@ -58,6 +48,10 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
                     const float* col = a.jointMatrices + 16 * static_cast<std::size_t>(a.paletteJoints[p]);
                     for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(col[e]), m[e]);
                 }
+            } else if constexpr (requires { F::kBlendsWholeMatrices; }) {
+                // Rows without a palette, where the fetch policy reads them as whole matrices
+                // (AVX-512 and AVX2 past their permutes: kernel_args.hpp).
+                F::blendWholeMatrices(a, r0, r1, s, m);
             } else {
                 for (std::size_t r = r0; r < r1; ++r) {
                     const F fetch(a, S::loadi(a.joints + r * kBlock + s));
