@@ -22,3 +22,8 @@ target_compile_definitions(bench_meshik PRIVATE MARIONETTE_COURSE_DATA="${MARION
 add_executable(bench_ik bench_ik.cpp)
 target_link_libraries(bench_ik PRIVATE marionette_core benchmark::benchmark)
 target_compile_definitions(bench_ik PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")
+
+# PackedSkin's slot orders (mesh order, by joint set) on Model1 and a random rig.
+add_executable(bench_slot_order bench_slot_order.cpp)
+target_link_libraries(bench_slot_order PRIVATE marionette_core benchmark::benchmark)
+target_compile_definitions(bench_slot_order PRIVATE MARIONETTE_COURSE_DATA="${MARIONETTE_COURSE_DATA}")

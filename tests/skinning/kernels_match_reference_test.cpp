@@ -52,11 +52,12 @@ double maxError(const std::vector<Vec3>& got, const std::vector<Eigen::Vector3d>
     return err;
 }
 
-void expectMatches(const Problem& pb, BlendKind method) {
+void expectMatches(const Problem& pb, BlendKind method, PackedSkin::SlotOrder order = PackedSkin::SlotOrder::Auto) {
     const ReferenceResult ref = method == BlendKind::LinearBlend
                                     ? reference::linearBlendDouble(pb.positions, pb.normals, pb.weights, pb.transforms)
                                     : reference::dualQuaternionDouble(pb.positions, pb.normals, pb.weights, pb.transforms);
-    const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+    const PackedSkin packed(pb.positions, pb.normals, pb.weights, order);
+    if (order == PackedSkin::SlotOrder::ByJointSet) ASSERT_TRUE(packed.permuted()) << pb.name;
     ThreadPool pool(3);
     for (SimdLevel level : supportedLevels()) {
         for (int threads : {1, 3}) {
@@ -65,7 +66,7 @@ void expectMatches(const Problem& pb, BlendKind method) {
             opt.maxThreads = threads;
             opt.simd = level;
             const std::string what = pb.name + " " + (method == BlendKind::LinearBlend ? "lbs" : "dqs") + " " + simdLevelName(level) + " " +
-                                     std::to_string(threads) + " threads";
+                                     std::to_string(threads) + " threads" + (packed.permuted() ? ", slots by joint set" : "");
             std::vector<Vec3> pos, nor, posOnly;
             skinVectors(packed, method, pb.transforms, pos, &nor, opt);
             skinVectors(packed, method, pb.transforms, posOnly, nullptr, opt);
@@ -190,6 +191,24 @@ TEST(KernelsMatchReference, WholeMatricesAndPalettesInOneCall) {
     EXPECT_LT(packed.paletteBlockCount(), packed.blockCount());
     expectMatches(pb, BlendKind::LinearBlend);
     expectMatches(pb, BlendKind::DualQuaternion);
+}
+
+// Vertices in slots by joint set (PackedSkin::SlotOrder): every kernel writes each lane's
+// vertex to its own place. Model1 takes that order by itself (its blocks then blend a third
+// of the joints); random rigs are forced into it, with partial blocks, rows and palettes, and
+// more than one 4096-vertex sorting window.
+TEST(KernelsMatchReference, SlotsOrderedByJointSet) {
+    const int shapes[][3] = {{5, 2, 3}, {1001, 8, 17}, {4099, 3, 6}, {999, 13, 33}, {700, 5, 100}, {300, 4, 129}};
+    for (const auto& s : shapes) {
+        const Problem pb = randomProblem(s[0], s[1], s[2]);
+        expectMatches(pb, BlendKind::LinearBlend, PackedSkin::SlotOrder::ByJointSet);
+        expectMatches(pb, BlendKind::DualQuaternion, PackedSkin::SlotOrder::ByJointSet);
+    }
+    SKIP_WITHOUT_COURSE_DATA();
+    const Problem model1 = courseProblem(1);
+    EXPECT_TRUE(PackedSkin(model1.positions, model1.normals, model1.weights).permuted());
+    expectMatches(model1, BlendKind::LinearBlend);
+    expectMatches(model1, BlendKind::DualQuaternion);
 }
 
 TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {

@@ -1,9 +1,15 @@
-// The packed layout: blocks of 16 in mesh order, as many influence rows as the widest
+// The packed layout: blocks of 16 slots (in mesh order unless the vertices pay to be ordered
+// by joint set), as many influence rows as the widest
 // vertex of the block, heaviest influence first, padding that weighs nothing.
 #include <gtest/gtest.h>
 
 #include "core/skinning/kernels/kernel_args.hpp"
 #include "core/skinning/packed_skin.hpp"
+#include "core/skinning/random_rig.hpp"
+#include "core/skinning/tube_rig.hpp"
+#include "test_support.hpp"
+
+#include <algorithm>
 
 using namespace marionette;
 using skinning_detail::kBlock;
@@ -26,7 +32,7 @@ SkinWeights rampWeights(int vertices) {
 TEST(PackedSkin, BlocksHaveTheirWidestVertexsRowCount) {
     const int n = 37;  // two full blocks and a partial one
     const SkinWeights w = rampWeights(n);
-    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w);
+    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w, PackedSkin::SlotOrder::MeshOrder);
     ASSERT_EQ(p.blockCount(), 3);
     for (int b = 0; b < p.blockCount(); ++b) {
         int widest = 0;
@@ -39,7 +45,7 @@ TEST(PackedSkin, BlocksHaveTheirWidestVertexsRowCount) {
 TEST(PackedSkin, InfluencesAreHeaviestFirstAndPaddingWeighsNothing) {
     const int n = 20;
     const SkinWeights w = rampWeights(n);
-    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w);
+    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w, PackedSkin::SlotOrder::MeshOrder);
     for (int v = 0; v < n; ++v) {
         const int b = v / kBlock, lane = v % kBlock;
         const int rows = static_cast<int>(p.blockRows()[b + 1] - p.blockRows()[b]);
@@ -67,7 +73,8 @@ TEST(PackedSkin, PositionsAndNormalsAreStoredByBlockRows) {
         nor.emplace_back(0.0f, 0.0f, 3.0f);  // normalized when packed
         w.addRow({{0, 1.0f}});
     }
-    const PackedSkin p(pos, nor, w);
+    const PackedSkin p(pos, nor, w);  // one joint set: mesh order
+    ASSERT_FALSE(p.permuted());
     ASSERT_TRUE(p.hasNormals());
     EXPECT_EQ(p.positions()[3 * kBlock + 1], 17.0f);           // block 1, x row, lane 1
     EXPECT_EQ(p.positions()[3 * kBlock + kBlock + 1], 117.0f);  // its y
@@ -86,7 +93,7 @@ TEST(PackedSkin, RejectsMismatchedSizes) {
 TEST(PackedSkin, PalettesHoldEachVertexsWeights) {
     const int n = 37;
     const SkinWeights w = rampWeights(n);  // 7 distinct joints a block, up to 5 rows: palettes
-    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w);
+    const PackedSkin p(std::vector<Vec3>(n, Vec3::Zero()), {}, w, PackedSkin::SlotOrder::MeshOrder);
     ASSERT_EQ(p.paletteRows().size(), static_cast<std::size_t>(p.blockCount() + 1));
     EXPECT_EQ(p.paletteBlockCount(), p.blockCount());
     for (int b = 0; b < p.blockCount(); ++b) {
@@ -111,4 +118,79 @@ TEST(PackedSkin, BlocksTouchingManyJointsKeepTheirRows) {
     const PackedSkin p(std::vector<Vec3>(32, Vec3::Zero()), {}, w);
     EXPECT_EQ(p.paletteBlockCount(), 0);
     EXPECT_TRUE(p.paletteJoints().empty());
+}
+
+// Slots by joint set: a permutation whose slots hold their vertices' weights, positions and
+// normals, sorted by joint set within each 4096-vertex window, padding at the end.
+TEST(PackedSkin, SlotsByJointSetHoldTheirVertices) {
+    const int n = 4096 + 37;  // two sorting windows, a partial last block
+    const SkinWeights w = rampWeights(n);
+    std::vector<Vec3> pos, nor;
+    for (int v = 0; v < n; ++v) {
+        pos.emplace_back(float(v), 0.5f * v, -1.0f * v);
+        nor.emplace_back(0.0f, 2.0f, 0.0f);
+    }
+    const PackedSkin p(pos, nor, w, PackedSkin::SlotOrder::ByJointSet);
+    ASSERT_TRUE(p.permuted());
+    ASSERT_EQ(p.slotCount(), static_cast<std::size_t>(p.blockCount()) * kBlock);
+    std::vector<int> seen(n, 0);
+    const auto jointSet = [&](int v) {
+        std::vector<std::uint32_t> set(w.joints.begin() + w.offsets[v], w.joints.begin() + w.offsets[v + 1]);
+        std::sort(set.begin(), set.end());
+        return set;
+    };
+    for (std::size_t s = 0; s < p.slotCount(); ++s) {
+        const int v = p.vertexOfSlot(s);
+        if (s >= static_cast<std::size_t>(n)) {
+            EXPECT_EQ(v, -1) << s;
+            continue;
+        }
+        ASSERT_GE(v, 0);
+        ASSERT_LT(v, n);
+        ++seen[v];
+        EXPECT_EQ(p.slotOfVertex(v), s);
+        EXPECT_EQ(v / 4096, static_cast<int>(s / 4096)) << "a vertex stays in its window";
+        if (s % 4096 != 0) EXPECT_LE(jointSet(p.vertexOfSlot(s - 1)), jointSet(v)) << s;
+        const std::size_t b = s / kBlock, lane = s % kBlock;
+        EXPECT_EQ(p.positions()[b * 3 * kBlock + lane], pos[v].x()) << s;
+        EXPECT_EQ(p.positions()[b * 3 * kBlock + 2 * kBlock + lane], pos[v].z()) << s;
+        EXPECT_EQ(p.normals()[b * 3 * kBlock + kBlock + lane], 1.0f) << s;
+        float sum = 0.0f;
+        for (std::uint32_t r = p.blockRows()[b]; r < p.blockRows()[b + 1]; ++r) {
+            const float weight = p.weights()[r * kBlock + lane];
+            if (weight != 0.0f) EXPECT_EQ(weight, w.weight(v, static_cast<std::uint32_t>(p.joints()[r * kBlock + lane]))) << s;
+            sum += weight;
+        }
+        EXPECT_FLOAT_EQ(sum, w.rowSum(v)) << s;
+    }
+    for (int v = 0; v < n; ++v) EXPECT_EQ(seen[v], 1) << v;
+}
+
+TEST(PackedSkin, PackAndUnpackFollowThePermutation) {
+    const int n = 333;
+    const SkinWeights w = rampWeights(n);
+    std::vector<Vec3> pos;
+    for (int v = 0; v < n; ++v) pos.emplace_back(float(v), 1.0f + v, 2.0f * v);
+    for (const auto order : {PackedSkin::SlotOrder::MeshOrder, PackedSkin::SlotOrder::ByJointSet}) {
+        const PackedSkin p(pos, {}, w, order);
+        EXPECT_EQ(p.permuted(), order == PackedSkin::SlotOrder::ByJointSet);
+        std::vector<float> packed;
+        p.packPositions(pos, packed);
+        EXPECT_EQ(packed, p.positions()) << "the rest positions pack to the skin's own layout";
+        std::vector<Vec3> back;
+        p.unpackPositions(packed, back);
+        EXPECT_EQ(back, pos);
+    }
+}
+
+// The order is chosen by estimated cost: Model1's mesh order has blocks of ~16 joints, by joint
+// set ~6; a random rig's blocks gain too little to pay for the scattered stores, and a
+// tube's neighbouring vertices already share their joints.
+TEST(PackedSkin, OnlyCharactersThatGainAreReordered) {
+    const RandomRig rig = makeRandomRig(13336, 4, 18, 1);
+    EXPECT_FALSE(PackedSkin(rig.positions, rig.normals, rig.weights).permuted());
+    TubeRigSpec spec;
+    EXPECT_FALSE(packedSkin(*makeTubeRig(spec))->permuted());
+    SKIP_WITHOUT_COURSE_DATA();
+    EXPECT_TRUE(packedSkin(*loadCourseModel(1))->permuted());
 }

@@ -144,13 +144,14 @@ void PoseSpaceDeformer::correctedRest(const SkinningMethod& method, const Pose& 
     exampleWeights(pose, weights);
     out = character_->mesh.positions;
     const std::size_t n = out.size();
+    const PackedSkin& packed = *packedSkin(*character_);  // the blocks are its slots
     for (std::size_t i = 0; i < corr.blocks.size(); ++i) {
         float sum[kPackedBlockFloats] = {};
         for (std::uint32_t r = corr.blockEntries[i]; r < corr.blockEntries[i + 1]; ++r)
             accumulate(sum, float(weights[corr.entryExample[r]]), corr.entryDeltas.data() + kPackedBlockFloats * std::size_t(r));
-        const std::size_t v0 = std::size_t(corr.blocks[i]) * kPackedLanes;
-        for (std::size_t l = 0; l < kPackedLanes && v0 + l < n; ++l)
-            out[v0 + l] += Vec3(sum[l], sum[kPackedLanes + l], sum[2 * kPackedLanes + l]);
+        const std::size_t s0 = std::size_t(corr.blocks[i]) * kPackedLanes;
+        for (std::size_t l = 0; l < kPackedLanes && s0 + l < n; ++l)
+            out[std::size_t(packed.vertexOfSlot(s0 + l))] += Vec3(sum[l], sum[kPackedLanes + l], sum[2 * kPackedLanes + l]);
     }
 }
 
@@ -218,11 +219,12 @@ const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const Skinn
         if (moves) result->vertices.push_back(static_cast<std::uint32_t>(v));
     }
     // By blocks of the packed layout, each example only where it moves a vertex.
+    const PackedSkin& packed = *packedSkin(*character_);  // its slots, which may not be mesh order
     for (std::size_t b = 0; b * kPackedLanes < n; ++b) {
-        const std::size_t v0 = b * kPackedLanes, v1 = std::min(n, v0 + kPackedLanes);
+        const std::size_t s0 = b * kPackedLanes, s1 = std::min(n, s0 + kPackedLanes);
         for (std::size_t e = 0; e < k; ++e) {
             bool moves = false;
-            for (std::size_t v = v0; v < v1; ++v) moves = moves || dense[v * k + e].norm() > keep;
+            for (std::size_t s = s0; s < s1; ++s) moves = moves || dense[std::size_t(packed.vertexOfSlot(s)) * k + e].norm() > keep;
             if (!moves) continue;
             if (result->blocks.empty() || result->blocks.back() != b) {
                 result->blocks.push_back(static_cast<std::uint32_t>(b));
@@ -232,8 +234,9 @@ const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const Skinn
             result->entryExample.push_back(static_cast<std::uint32_t>(e));
             const std::size_t at = result->entryDeltas.size();
             result->entryDeltas.resize(at + kPackedBlockFloats, 0.0f);
-            for (std::size_t v = v0; v < v1; ++v)
-                for (int c = 0; c < 3; ++c) result->entryDeltas[at + c * kPackedLanes + (v - v0)] = dense[v * k + e][c];
+            for (std::size_t s = s0; s < s1; ++s)
+                for (int c = 0; c < 3; ++c)
+                    result->entryDeltas[at + c * kPackedLanes + (s - s0)] = dense[std::size_t(packed.vertexOfSlot(s)) * k + e][c];
         }
     }
     result->unreachable = static_cast<int>(std::count(singular.begin(), singular.end(), 1));

@@ -163,6 +163,7 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.vertexCount = vertices;
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();
+    a.vertexOfSlot = packed.permuted() ? packed.slotVertices().data() : nullptr;
 
     const BlockKernel kernel = kernelFor(options.simd);
     ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();

@@ -1,6 +1,7 @@
 #include "core/skinning/packed_skin.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -40,53 +41,147 @@ bool paletteIsCheaper(int distinct, int rows, int skeletonJoints) {
     return 2 * distinct <= rows * halfRowCost;
 }
 
+// Each vertex's joints of non-zero weight, sorted by index: its joint set.
+struct JointSets {
+    std::vector<std::uint32_t> offsets{0};
+    std::vector<std::uint32_t> joints;
+    std::span<const std::uint32_t> of(int v) const { return {joints.data() + offsets[v], joints.data() + offsets[v + 1]}; }
+};
+
+JointSets jointSetsOf(const SkinWeights& w) {
+    JointSets s;
+    for (int v = 0; v < w.vertexCount(); ++v) {
+        const std::size_t first = s.joints.size();
+        for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i)
+            if (w.weights[i] != 0.0f) s.joints.push_back(w.joints[i]);
+        std::sort(s.joints.begin() + static_cast<std::ptrdiff_t>(first), s.joints.end());
+        s.joints.erase(std::unique(s.joints.begin() + static_cast<std::ptrdiff_t>(first), s.joints.end()), s.joints.end());
+        s.offsets.push_back(static_cast<std::uint32_t>(s.joints.size()));
+    }
+    return s;
+}
+
+// The estimated LBS cost of a call with vertices in slots by `order` (slot -> vertex), in
+// palette joints (one broadcast matrix blended into a block, 12 FMAs): per block the cheaper
+// of its palette and its rows, as addPalette chooses (a row costs 1.5 or 2.5 palette joints,
+// paletteIsCheaper). The transform and the stores cost the same in every order.
+double estimatedBlendCost(const std::vector<std::int32_t>& order, const SkinWeights& w, const JointSets& sets,
+                          int skeletonJoints) {
+    const double rowCost = skeletonJoints <= 32 ? 1.5 : 2.5;
+    double cost = 0.0;
+    std::vector<std::uint32_t> distinct;
+    for (std::size_t s0 = 0; s0 < order.size(); s0 += kBlock) {
+        const std::size_t s1 = std::min(order.size(), s0 + kBlock);
+        int rows = 1;
+        distinct.clear();
+        for (std::size_t s = s0; s < s1; ++s) {
+            rows = std::max(rows, w.influenceCount(order[s]));
+            const auto set = sets.of(order[s]);
+            distinct.insert(distinct.end(), set.begin(), set.end());
+        }
+        std::sort(distinct.begin(), distinct.end());
+        const auto count = std::unique(distinct.begin(), distinct.end()) - distinct.begin();
+        cost += count > 0 ? std::min(static_cast<double>(count), rows * rowCost) : rows * rowCost;
+    }
+    return cost;
+}
+
+// The vertices sorted by joint set (lexicographically on the sorted joint indices, mesh order
+// among equal sets) within windows of kOrderWindow vertices: on Model1 a block then touches
+// 6.1 joints instead of 15.8 in mesh order (5.8 sorted over the whole mesh, 5.64 influences a
+// vertex), while each window's scattered stores stay within 48 KiB of output, in cache.
+constexpr std::size_t kOrderWindow = 4096;
+
+std::vector<std::int32_t> orderByJointSet(const JointSets& sets, int vertices) {
+    std::vector<std::int32_t> order(static_cast<std::size_t>(vertices));
+    for (int v = 0; v < vertices; ++v) order[static_cast<std::size_t>(v)] = v;
+    for (std::size_t w0 = 0; w0 < order.size(); w0 += kOrderWindow) {
+        const auto first = order.begin() + static_cast<std::ptrdiff_t>(w0);
+        const auto last = order.begin() + static_cast<std::ptrdiff_t>(std::min(order.size(), w0 + kOrderWindow));
+        std::stable_sort(first, last, [&](std::int32_t a, std::int32_t b) {
+            const auto sa = sets.of(a), sb = sets.of(b);
+            return std::lexicographical_compare(sa.begin(), sa.end(), sb.begin(), sb.end());
+        });
+    }
+    return order;
+}
+
+// What a permuted block pays for writing each lane's vertex to its own place (the kernels'
+// storeSlots, kernel_body.inl), in the same palette-joint units, positions and normals
+// together. Measured with bench_slot_order on the AVX-512 machine of docs/performance.md
+// (loaded; 2026-12-15): the random 13,336 x 4 rig forced into joint-set order blends the
+// same rows and takes ~1 ns a vertex longer, 16 ns a block, while a palette joint costs
+// ~3.7 ns a block (Model1: ~9 fewer a block save ~33 ns): 4.3, taken as 4.5.
+constexpr double kScatterCostPerBlock = 4.5;
+
 }  // namespace
 
-PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, const SkinWeights& w) {
+PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, const SkinWeights& w,
+                       SlotOrder slotOrder) {
     if (static_cast<int>(positions.size()) != w.vertexCount())
         throw std::invalid_argument("PackedSkin: " + std::to_string(positions.size()) + " positions but " +
                                     std::to_string(w.vertexCount()) + " weight rows");
     if (!normals.empty() && normals.size() != positions.size())
         throw std::invalid_argument("PackedSkin: normals and positions differ in count");
     vertexCount_ = w.vertexCount();
+    for (const std::uint32_t j : w.joints) requiredJoints_ = std::max(requiredJoints_, static_cast<int>(j) + 1);
+    if (vertexCount_ % kBlock != 0) requiredJoints_ = std::max(requiredJoints_, 1);  // the padding lanes' joint 0
+
+    std::vector<std::int32_t> order(static_cast<std::size_t>(vertexCount_));
+    for (int v = 0; v < vertexCount_; ++v) order[static_cast<std::size_t>(v)] = v;
+    if (slotOrder != SlotOrder::MeshOrder) {
+        const JointSets sets = jointSetsOf(w);
+        std::vector<std::int32_t> sorted = orderByJointSet(sets, vertexCount_);
+        const double blocks = std::ceil(static_cast<double>(vertexCount_) / kBlock);
+        const bool pays = estimatedBlendCost(sorted, w, sets, requiredJoints_) + kScatterCostPerBlock * blocks <
+                          estimatedBlendCost(order, w, sets, requiredJoints_);
+        if (slotOrder == SlotOrder::ByJointSet || (pays && sorted != order)) {
+            order = std::move(sorted);
+            vertexOfSlot_ = order;
+            slotOfVertex_.resize(order.size());
+            for (std::size_t s = 0; s < order.size(); ++s) slotOfVertex_[static_cast<std::size_t>(order[s])] = static_cast<std::uint32_t>(s);
+        }
+    }
+
     const int blocks = (vertexCount_ + kBlock - 1) / kBlock;
     positions_.assign(static_cast<std::size_t>(blocks) * 3 * kBlock, 0.0f);
     if (!normals.empty()) normals_.assign(positions_.size(), 0.0f);
-    for (int v = 0; v < vertexCount_; ++v) {
-        putSoA(positions_, v, positions[v]);
+    for (int s = 0; s < vertexCount_; ++s) {
+        const int v = order[static_cast<std::size_t>(s)];
+        putSoA(positions_, s, positions[v]);
         if (!normals.empty()) {
             const float len = normals[v].norm();
-            putSoA(normals_, v, len > 0.0f ? Vec3(normals[v] / len) : Vec3::Zero());
+            putSoA(normals_, s, len > 0.0f ? Vec3(normals[v] / len) : Vec3::Zero());
         }
     }
 
     blockRow_.assign(1, 0);
     std::vector<std::pair<float, std::int32_t>> row;
     for (int b = 0; b < blocks; ++b) {
-        const int v0 = b * kBlock, v1 = std::min(v0 + kBlock, vertexCount_);
+        const int s0 = b * kBlock, s1 = std::min(s0 + kBlock, vertexCount_);
         int rows = 1;  // at least one: the padding lanes of a last block need a joint too
-        for (int v = v0; v < v1; ++v) rows = std::max(rows, w.influenceCount(v));
+        for (int s = s0; s < s1; ++s) rows = std::max(rows, w.influenceCount(order[static_cast<std::size_t>(s)]));
         const std::size_t first = joints_.size();
         joints_.resize(first + static_cast<std::size_t>(rows) * kBlock, 0);
         weights_.resize(joints_.size(), 0.0f);
         for (int lane = 0; lane < kBlock; ++lane) {
-            const int v = v0 + lane;
+            const int s = s0 + lane;
             row.clear();
-            if (v < v1) {
+            if (s < s1) {
+                const int v = order[static_cast<std::size_t>(s)];
                 for (auto i = w.offsets[v]; i < w.offsets[v + 1]; ++i)
                     row.emplace_back(w.weights[i], static_cast<std::int32_t>(w.joints[i]));
             }
             // A lane past the mesh's end gets joint 0 with weight 1, so DQS never normalizes a
             // zero quaternion there. (A real vertex with an empty row stays empty, as in the
             // reference: LBS puts it at the origin, DQS leaves it where it is.)
-            if (v >= v1) row.emplace_back(1.0f, 0);
+            if (s >= s1) row.emplace_back(1.0f, 0);
             std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) {
                 return a.first != b.first ? a.first > b.first : a.second < b.second;
             });
             for (std::size_t k = 0; k < row.size(); ++k) {
                 weights_[first + k * kBlock + lane] = row[k].first;
                 joints_[first + k * kBlock + lane] = row[k].second;
-                requiredJoints_ = std::max(requiredJoints_, row[k].second + 1);
             }
         }
         blockRow_.push_back(static_cast<std::uint32_t>(joints_.size() / kBlock));
@@ -125,7 +220,7 @@ void PackedSkin::packPositions(std::span<const Vec3> positions, std::vector<floa
         throw std::invalid_argument("PackedSkin: " + std::to_string(positions.size()) + " positions for " +
                                     std::to_string(vertexCount_) + " vertices");
     out.assign(positions_.size(), 0.0f);
-    for (int v = 0; v < vertexCount_; ++v) putSoA(out, v, positions[v]);
+    for (int v = 0; v < vertexCount_; ++v) putSoA(out, static_cast<int>(slotOfVertex(v)), positions[v]);
 }
 
 void PackedSkin::unpackPositions(std::span<const float> packed, std::vector<Vec3>& out) const {
@@ -133,9 +228,9 @@ void PackedSkin::unpackPositions(std::span<const float> packed, std::vector<Vec3
         throw std::invalid_argument("PackedSkin: " + std::to_string(packed.size()) + " packed coordinates for " +
                                     std::to_string(vertexCount_) + " vertices");
     out.resize(static_cast<std::size_t>(vertexCount_));
-    for (int v = 0; v < vertexCount_; ++v) {
-        const float* p = packed.data() + static_cast<std::size_t>(v / kBlock) * 3 * kBlock + v % kBlock;
-        out[static_cast<std::size_t>(v)] = Vec3(p[0], p[kBlock], p[2 * kBlock]);
+    for (int s = 0; s < vertexCount_; ++s) {
+        const float* p = packed.data() + static_cast<std::size_t>(s / kBlock) * 3 * kBlock + s % kBlock;
+        out[static_cast<std::size_t>(vertexOfSlot(static_cast<std::size_t>(s)))] = Vec3(p[0], p[kBlock], p[2 * kBlock]);
     }
 }
 
@@ -152,6 +247,7 @@ std::size_t PackedSkin::bytesPerCall(bool withNormals, bool linearBlend) const {
     }
     bytes += rowsRead * (sizeof(std::int32_t) + sizeof(float));
     if (withNormals) bytes += perVertexSet + output;
+    bytes += vertexOfSlot_.size() * sizeof(std::int32_t) * (withNormals ? 2 : 1);
     return bytes;
 }
 

@@ -89,11 +89,11 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
             const V pz = S::fma(r20, dx, S::fma(r21, dy, S::fma(r22, dz, tz)));
             const std::size_t left = a.vertexCount - (firstVertex + s);
             const int n = left < static_cast<std::size_t>(S::W) ? static_cast<int>(left) : S::W;
-            S::store3(a.outPositions + (firstVertex + s) * 3, n, px, py, pz);
+            storeSlots<S>(a, a.outPositions, firstVertex + s, n, px, py, pz);
             if constexpr (kNormals) {
                 const float* nq = a.bindNormals + b * 3 * kBlock + s;
                 const V nx = S::load(nq), ny = S::load(nq + kBlock), nz = S::load(nq + 2 * kBlock);
-                S::store3(a.outNormals + (firstVertex + s) * 3, n, S::fma(r00, nx, S::fma(r01, ny, S::mul(r02, nz))),
+                storeSlots<S>(a, a.outNormals, firstVertex + s, n, S::fma(r00, nx, S::fma(r01, ny, S::mul(r02, nz))),
                           S::fma(r10, nx, S::fma(r11, ny, S::mul(r12, nz))),
                           S::fma(r20, nx, S::fma(r21, ny, S::mul(r22, nz))));
             }

@@ -71,6 +71,10 @@ struct KernelArgs {
     std::size_t vertexCount = 0;
     float* outPositions = nullptr;  // vertexCount * 3 floats, x y z per vertex
     float* outNormals = nullptr;    // same, or nullptr for positions only
+    // Slot s's vertex (PackedSkin::vertexOfSlot), vertexCount entries; nullptr: slot s holds
+    // vertex s and a block's outputs are contiguous. Every kernel writes through storeSlots
+    // (kernel_body.inl).
+    const std::int32_t* vertexOfSlot = nullptr;
 };
 
 // One instruction set's kernels: skins blocks [blockBegin, blockEnd).

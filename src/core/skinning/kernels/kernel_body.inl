@@ -7,8 +7,8 @@
 // S provides: W (lanes), V (float lanes), I (int lanes), load/store/loadi, set1, zero, add, sub,
 // mul, fma(a, b, c) = a*b + c, flipSignWhereNegative(w, d) = d < 0 ? -w : w,
 // invSqrtOrZero(x) = x > 0 ? 1/sqrt(x) : 0, and store3(out, n, x, y, z) which writes n
-// vertices as interleaved x y z. A fetch policy F is made once per influence row from its
-// joint indices, F fetch(args, idx), and then gives fetch.get(row) = row[idx[lane]] for
+// vertices as interleaved x y z (and optionally scatter3, see storeSlots below). A fetch
+// policy F is made once per influence row from its joint indices, F fetch(args, idx), and then gives fetch.get(row) = row[idx[lane]] for
 // each of the table's rows.
 //
 // Choices made once per call (never per vertex): the method, positions only or with
@@ -23,6 +23,31 @@ namespace {
 
 using marionette::skinning_detail::KernelArgs;
 using marionette::skinning_detail::kBlock;
+
+// Writes the n lanes' results of slots [firstSlot, firstSlot + n) as x y z triples: in one
+// piece in mesh order, else each to its vertex's place. S may provide its own scatter3;
+// the generic one interleaves into a staging block (store3) and copies 12 bytes a vertex.
+template <class S>
+inline void storeSlots(const KernelArgs& a, float* out, std::size_t firstSlot, int n, typename S::V x, typename S::V y,
+                       typename S::V z) {
+    if (!a.vertexOfSlot) {
+        S::store3(out + firstSlot * 3, n, x, y, z);
+        return;
+    }
+    const std::int32_t* vertex = a.vertexOfSlot + firstSlot;
+    if constexpr (requires { S::scatter3(out, vertex, n, x, y, z); }) {
+        S::scatter3(out, vertex, n, x, y, z);
+    } else {
+        float staged[3 * S::W];
+        S::store3(staged, n, x, y, z);
+        for (int l = 0; l < n; ++l) {
+            float* to = out + 3 * static_cast<std::size_t>(vertex[l]);
+            to[0] = staged[3 * l];
+            to[1] = staged[3 * l + 1];
+            to[2] = staged[3 * l + 2];
+        }
+    }
+}
 
 // LBS: blend the 3x4 matrices, then transform the bind position (and the normal by the
 // blended linear part, renormalized).
@@ -66,7 +91,7 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             const V pz = S::fma(m[2], x, S::fma(m[5], y, S::fma(m[8], z, m[11])));
             const std::size_t left = a.vertexCount - (firstVertex + s);
             const int n = left < static_cast<std::size_t>(S::W) ? static_cast<int>(left) : S::W;
-            S::store3(a.outPositions + (firstVertex + s) * 3, n, px, py, pz);
+            storeSlots<S>(a, a.outPositions, firstVertex + s, n, px, py, pz);
             if constexpr (kNormals) {
                 const float* q = a.bindNormals + b * 3 * kBlock + s;
                 const V nx0 = S::load(q), ny0 = S::load(q + kBlock), nz0 = S::load(q + 2 * kBlock);
@@ -74,8 +99,7 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
                 const V ny = S::fma(m[1], nx0, S::fma(m[4], ny0, S::mul(m[7], nz0)));
                 const V nz = S::fma(m[2], nx0, S::fma(m[5], ny0, S::mul(m[8], nz0)));
                 const V inv = S::invSqrtOrZero(S::fma(nx, nx, S::fma(ny, ny, S::mul(nz, nz))));
-                S::store3(a.outNormals + (firstVertex + s) * 3, n, S::mul(nx, inv), S::mul(ny, inv),
-                          S::mul(nz, inv));
+                storeSlots<S>(a, a.outNormals, firstVertex + s, n, S::mul(nx, inv), S::mul(ny, inv), S::mul(nz, inv));
             }
         }
     }
@@ -150,13 +174,13 @@ void dualQuaternionBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             rotate(S::load(p), S::load(p + kBlock), S::load(p + 2 * kBlock), px, py, pz);
             const std::size_t left = a.vertexCount - (firstVertex + s);
             const int n = left < static_cast<std::size_t>(S::W) ? static_cast<int>(left) : S::W;
-            S::store3(a.outPositions + (firstVertex + s) * 3, n, S::add(px, tx), S::add(py, ty), S::add(pz, tz));
+            storeSlots<S>(a, a.outPositions, firstVertex + s, n, S::add(px, tx), S::add(py, ty), S::add(pz, tz));
             if constexpr (kNormals) {
                 // A unit quaternion's rotation keeps unit normals unit: no renormalization.
                 const float* nq = a.bindNormals + b * 3 * kBlock + s;
                 V nx, ny, nz;
                 rotate(S::load(nq), S::load(nq + kBlock), S::load(nq + 2 * kBlock), nx, ny, nz);
-                S::store3(a.outNormals + (firstVertex + s) * 3, n, nx, ny, nz);
+                storeSlots<S>(a, a.outNormals, firstVertex + s, n, nx, ny, nz);
             }
         }
     }

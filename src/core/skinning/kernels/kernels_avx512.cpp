@@ -2,6 +2,8 @@
 // -mavx512f; called only when the CPU has it (fast_skinning.cpp picks the kernel at run time).
 #include <immintrin.h>
 
+#include <cstdint>
+
 #include "core/skinning/kernels/kernel_body.inl"
 #include "core/skinning/kernels/cor_kernel_body.inl"
 
@@ -55,6 +57,33 @@ struct Avx512 {
                 if (left > 0) _mm512_mask_storeu_ps(out + 16 * q, static_cast<__mmask16>((1u << left) - 1u), o);
                 return;
             }
+        }
+    }
+    // storeSlots's scatter (kernel_body.inl): lane l's x y z go to out + 3 * vertex[l]. Two
+    // rounds of unpacks leave each 128-bit quarter q of r[k] holding lane 4q + k as x y z 0;
+    // each lane is then one 8-byte and one 4-byte store. (A masked 512-bit store per lane
+    // measured the same, ~1 ns a vertex for positions and normals: the stores bound it;
+    // vscatterdps is slow on this AMD EPYC.)
+    static void scatter3(float* out, const std::int32_t* vertex, int n, V x, V y, V z) {
+        const auto lo = [](V a, V b) { return _mm512_castpd_ps(_mm512_unpacklo_pd(_mm512_castps_pd(a), _mm512_castps_pd(b))); };
+        const auto hi = [](V a, V b) { return _mm512_castpd_ps(_mm512_unpackhi_pd(_mm512_castps_pd(a), _mm512_castps_pd(b))); };
+        const V xy0 = _mm512_unpacklo_ps(x, y), xy1 = _mm512_unpackhi_ps(x, y);
+        const V z0 = _mm512_unpacklo_ps(z, _mm512_setzero_ps()), z1 = _mm512_unpackhi_ps(z, _mm512_setzero_ps());
+        const V r[4] = {lo(xy0, z0), hi(xy0, z0), lo(xy1, z1), hi(xy1, z1)};
+        __m128 lane[16];
+        for (int k = 0; k < 4; ++k) {
+            lane[k] = _mm512_castps512_ps128(r[k]);
+            lane[4 + k] = _mm512_extractf32x4_ps(r[k], 1);
+            lane[8 + k] = _mm512_extractf32x4_ps(r[k], 2);
+            lane[12 + k] = _mm512_extractf32x4_ps(r[k], 3);
+        }
+#pragma GCC unroll 16
+        for (int l = 0; l < 16; ++l) {
+            if (l >= n) return;
+            const __m128 q = lane[l];
+            float* to = out + 3 * static_cast<std::size_t>(vertex[l]);
+            _mm_storel_pi(reinterpret_cast<__m64*>(to), q);
+            _mm_store_ss(to + 2, _mm_movehl_ps(q, q));
         }
     }
 };
