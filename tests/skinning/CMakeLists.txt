@@ -9,6 +9,7 @@ marionette_add_gtest(skinning_tests
     thread_pool_test.cpp
     instance_skinning_test.cpp
     reader_fast_path_test.cpp
+    permuted_slots_users_test.cpp
   LIBS marionette_core)
 
 # `marionette bench`, end to end.
