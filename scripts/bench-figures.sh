@@ -29,8 +29,6 @@ cases=(
   "1,000,000 x 4, 2 threads|--vertices 1000000 --threads 2"
   "13,336 x 5, 18 joints|--influences 5"
   "13,336 x 6, 18 joints|--influences 6"
-  "1,000,000 x 4, ordinary stores|--vertices 1000000 --stores ordinary"
-  "1,000,000 x 4, 2 threads, ordinary stores|--vertices 1000000 --threads 2 --stores ordinary"
 )
 start=$SECONDS
 echo "bench-figures: $(date -u '+%Y-%m-%d %H:%M UTC'), $(nproc) CPUs, load average $(cut -d' ' -f1-3 /proc/loadavg)"

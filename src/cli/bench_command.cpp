@@ -30,7 +30,6 @@ struct SkinArgs {
     bool positionsOnly = false;
     std::string method = "lbs";
     std::string simd = "best";
-    std::string stores = "auto";  // SkinOptions::streaming: auto, ordinary or streaming
     std::string model;
     double minTime = 0.5;
     unsigned seed = 1;
@@ -110,7 +109,6 @@ void runSkin(const SkinArgs& a) {
     SkinOptions opt;
     opt.pool = &pool;
     opt.simd = simd;
-    opt.streaming = a.stores == "ordinary" ? StreamingStores::Never : a.stores == "streaming" ? StreamingStores::Always : StreamingStores::Auto;
     std::vector<Vec3> pos(vertices), nor(normals ? vertices : 0);
     const auto [fastMedian, fastBest] = timeRuns(a.minTime, [&] {
         method.skin({*character, rig.skinTransforms, {}}, {pos, nor}, opt);
@@ -196,10 +194,6 @@ void addBenchCommand(CLI::App& app) {
     addMethodOption(*skinCmd, s->method);
     skinCmd->add_option("--simd", s->simd, "Instruction set: sse2, avx2, avx512 or best")
         ->check(CLI::IsMember({"best", "sse2", "avx2", "avx512"}))->capture_default_str();
-    skinCmd->add_option("--stores", s->stores,
-                        "LBS's output stores: auto (streaming for outputs of 8 MiB or more), ordinary or streaming "
-                        "(streaming needs AVX-512 and mesh-order slots)")
-        ->check(CLI::IsMember({"auto", "ordinary", "streaming"}))->capture_default_str();
     skinCmd->add_option("--model", s->model, "A real character (prefix or built-in name) instead of random data");
     skinCmd->add_option("--min-time", s->minTime, "Seconds to repeat each measurement")->check(CLI::Range(0.0, 600.0))->capture_default_str();
     skinCmd->add_option("--seed", s->seed, "Random data seed")->capture_default_str();

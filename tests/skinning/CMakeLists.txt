@@ -10,7 +10,6 @@ marionette_add_gtest(skinning_tests
     instance_skinning_test.cpp
     reader_fast_path_test.cpp
     permuted_slots_users_test.cpp
-    streaming_stores_test.cpp
   LIBS marionette_core)
 
 # `marionette bench`, end to end.

@@ -118,20 +118,6 @@ constexpr std::size_t kBlocksPerTask = 128;
 
 }  // namespace
 
-namespace {
-
-// Whether this call's LBS writes its outputs with streaming stores (SkinOptions::streaming).
-// The kernel's streaming path needs contiguous outputs that start 16 bytes into a line at
-// worst (kernels_avx512.cpp, StreamStore3).
-bool streamsOutputs(StreamingStores mode, BlendKind blend, const KernelArgs& a, std::size_t outputBytes) {
-    if (mode == StreamingStores::Never || blend != BlendKind::LinearBlend || a.vertexOfSlot) return false;
-    const auto aligned16 = [](const float* p) { return p == nullptr || reinterpret_cast<std::uintptr_t>(p) % 16 == 0; };
-    if (!aligned16(a.outPositions) || !aligned16(a.outNormals)) return false;
-    return mode == StreamingStores::Always || outputBytes >= kStreamingOutputBytes;
-}
-
-}  // namespace
-
 void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affine> skinTransforms,
                 std::span<Vec3> positions, std::span<Vec3> normals, const SkinOptions& options,
                 std::span<const float> restPositions, std::span<const float> centers) {
@@ -178,7 +164,6 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();
     a.vertexOfSlot = packed.permuted() ? packed.slotVertices().data() : nullptr;
-    a.streamOutputs = streamsOutputs(options.streaming, blend, a, (normals.empty() ? 1 : 2) * vertices * sizeof(Vec3));
 
     const BlockKernel kernel = kernelFor(options.simd);
     ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();

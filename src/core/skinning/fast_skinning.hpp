@@ -15,8 +15,6 @@
 // shading takes those from the skinned positions (faceNormals()).
 #pragma once
 
-#include <cstddef>
-#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -40,24 +38,10 @@ const char* simdLevelName(SimdLevel level);  // "sse2", "avx2", "avx512"
 bool simdLevelSupported(SimdLevel level);     // does this CPU run it?
 SimdLevel bestSimdLevel();                    // the widest supported (never Best)
 
-// Streaming (non-temporal) stores write outputs without reading each cache line first, and
-// leave them out of the caches: right for outputs too big to be there when read back.
-enum class StreamingStores : std::uint8_t {
-    Auto,    // LBS outputs of kStreamingOutputBytes or more
-    Never,
-    Always,  // wherever the kernel can (tests; benchmarks that compare both)
-};
-// 8 MiB of positions and normals: ~350,000 vertices, past this machine's share of the
-// last-level cache.
-inline constexpr std::size_t kStreamingOutputBytes = std::size_t{8} << 20;
-
 struct SkinOptions {
     ThreadPool* pool = nullptr;         // nullptr: ThreadPool::shared()
     int maxThreads = 0;                 // 0: all of the pool's threads
     SimdLevel simd = SimdLevel::Best;   // a level the CPU lacks falls back to bestSimdLevel()
-    // Only LBS in mesh order, with AVX-512, and outputs 16-byte aligned (std::vector's are)
-    // stream; everything else stores as usual whatever this says.
-    StreamingStores streaming = StreamingStores::Auto;
 };
 
 // Throws std::invalid_argument when skinTransforms has fewer than packed.requiredJoints()

@@ -75,9 +75,6 @@ struct KernelArgs {
     // vertex s and a block's outputs are contiguous. Every kernel writes through storeSlots
     // (kernel_body.inl).
     const std::int32_t* vertexOfSlot = nullptr;
-    // LBS in mesh order with outputs bigger than the caches, both 16-byte aligned: write them
-    // with streaming stores where the instruction set has them (kernel_body.inl, OutputRun).
-    bool streamOutputs = false;
 };
 
 // One instruction set's kernels: skins blocks [blockBegin, blockEnd).

@@ -49,58 +49,6 @@ inline void storeSlots(const KernelArgs& a, float* out, std::size_t firstSlot, i
     }
 }
 
-// One thread's outputs of LBS, block after block. Where a.streamOutputs asks for it and S has
-// streaming stores (S::StreamStore3), whole blocks go out without each line being read
-// first: a third less memory traffic on a big mesh, whose outputs would not be in the
-// caches when read back anyway. Otherwise, and for a partial last block, storeSlots.
-// S::StreamStore3 where S has one, else nothing.
-struct NoStreamStore {
-    explicit NoStreamStore(float*) {}
-};
-template <class S>
-struct StreamStoreOf {
-    using type = NoStreamStore;
-};
-template <class S>
-    requires requires { typename S::StreamStore3; }
-struct StreamStoreOf<S> {
-    using type = typename S::StreamStore3;
-};
-
-template <class S>
-class OutputRun {
-public:
-    OutputRun(const KernelArgs& a, float* out, std::size_t firstSlot) : a_(a), out_(out) {
-        if constexpr (kCanStream) {
-            streaming_ = a.streamOutputs && out != nullptr;
-            if (streaming_) stream_ = typename S::StreamStore3(out + 3 * firstSlot);
-        }
-    }
-    void put(std::size_t firstSlot, int n, typename S::V x, typename S::V y, typename S::V z) {
-        if constexpr (kCanStream) {
-            if (streaming_ && n == kBlock) {
-                stream_.put(x, y, z);
-                return;
-            }
-            finish();
-        }
-        storeSlots<S>(a_, out_, firstSlot, n, x, y, z);
-    }
-    void finish() {
-        if constexpr (kCanStream) {
-            if (streaming_) stream_.finish();
-            streaming_ = false;
-        }
-    }
-
-private:
-    static constexpr bool kCanStream = requires { typename S::StreamStore3; };
-    const KernelArgs& a_;
-    float* out_;
-    bool streaming_ = false;
-    [[no_unique_address]] typename StreamStoreOf<S>::type stream_{nullptr};
-};
-
 // LBS: blend the 3x4 matrices, then transform the bind position (and the normal by the
 // blended linear part, renormalized).
 template <class S, class F, bool kNormals>
@@ -108,7 +56,6 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;
     const float* table = a.table;
     const std::size_t stride = static_cast<std::size_t>(a.tableStride);
-    OutputRun<S> positions(a, a.outPositions, b0 * kBlock), normals(a, kNormals ? a.outNormals : nullptr, b0 * kBlock);
     for (std::size_t b = b0; b < b1; ++b) {
         const std::size_t r0 = a.blockRow[b], r1 = a.blockRow[b + 1];
         const std::size_t p0 = a.paletteRow ? a.paletteRow[b] : 0, p1 = a.paletteRow ? a.paletteRow[b + 1] : 0;
@@ -144,7 +91,7 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
             const V pz = S::fma(m[2], x, S::fma(m[5], y, S::fma(m[8], z, m[11])));
             const std::size_t left = a.vertexCount - (firstVertex + s);
             const int n = left < static_cast<std::size_t>(S::W) ? static_cast<int>(left) : S::W;
-            positions.put(firstVertex + s, n, px, py, pz);
+            storeSlots<S>(a, a.outPositions, firstVertex + s, n, px, py, pz);
             if constexpr (kNormals) {
                 const float* q = a.bindNormals + b * 3 * kBlock + s;
                 const V nx0 = S::load(q), ny0 = S::load(q + kBlock), nz0 = S::load(q + 2 * kBlock);
@@ -152,12 +99,10 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
                 const V ny = S::fma(m[1], nx0, S::fma(m[4], ny0, S::mul(m[7], nz0)));
                 const V nz = S::fma(m[2], nx0, S::fma(m[5], ny0, S::mul(m[8], nz0)));
                 const V inv = S::invSqrtOrZero(S::fma(nx, nx, S::fma(ny, ny, S::mul(nz, nz))));
-                normals.put(firstVertex + s, n, S::mul(nx, inv), S::mul(ny, inv), S::mul(nz, inv));
+                storeSlots<S>(a, a.outNormals, firstVertex + s, n, S::mul(nx, inv), S::mul(ny, inv), S::mul(nz, inv));
             }
         }
     }
-    positions.finish();
-    normals.finish();
 }
 
 // a x b, per lane.

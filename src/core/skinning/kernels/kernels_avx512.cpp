@@ -34,9 +34,9 @@ struct Avx512 {
         const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
         return _mm512_maskz_div_ps(positive, _mm512_set1_ps(2.0f), x);
     }
-    // Interleaves 16 lanes of x, y, z into 48 floats (three registers) with two permutes per
-    // register: x and y lanes first, then z lanes over them.
-    static void interleave3(V x, V y, V z, V* o) {
+    // Interleaves 16 lanes of x, y, z into 48 floats with two permutes per register:
+    // x and y lanes first, then z lanes over them.
+    static void store3(float* out, int n, V x, V y, V z) {
         alignas(64) static const std::int32_t xy[3][16] = {
             {0, 16, 0, 1, 17, 0, 2, 18, 0, 3, 19, 0, 4, 20, 0, 5},
             {21, 0, 6, 22, 0, 7, 23, 0, 8, 24, 0, 9, 25, 0, 10, 26},
@@ -46,73 +46,19 @@ struct Avx512 {
             {5, 5, 6, 6, 6, 7, 7, 7, 8, 8, 8, 9, 9, 9, 10, 10},
             {10, 11, 11, 11, 12, 12, 12, 13, 13, 13, 14, 14, 14, 15, 15, 15}};
         static const __mmask16 zLanes[3] = {0x4924, 0x2492, 0x9249};
-        for (int q = 0; q < 3; ++q) {
-            const V t = _mm512_permutex2var_ps(x, _mm512_load_si512(xy[q]), y);
-            o[q] = _mm512_mask_permutexvar_ps(t, zLanes[q], _mm512_load_si512(zi[q]), z);
-        }
-    }
-    static void store3(float* out, int n, V x, V y, V z) {
-        V o[3];
-        interleave3(x, y, z, o);
         const int floats = 3 * n;
         for (int q = 0; q < 3; ++q) {
+            const V t = _mm512_permutex2var_ps(x, _mm512_load_si512(xy[q]), y);
+            const V o = _mm512_mask_permutexvar_ps(t, zLanes[q], _mm512_load_si512(zi[q]), z);
             const int left = floats - 16 * q;
             if (left >= 16) {
-                _mm512_storeu_ps(out + 16 * q, o[q]);
+                _mm512_storeu_ps(out + 16 * q, o);
             } else {
-                if (left > 0) _mm512_mask_storeu_ps(out + 16 * q, static_cast<__mmask16>((1u << left) - 1u), o[q]);
+                if (left > 0) _mm512_mask_storeu_ps(out + 16 * q, static_cast<__mmask16>((1u << left) - 1u), o);
                 return;
             }
         }
     }
-    // A run of whole blocks' x y z triples, in mesh order, written with streaming stores
-    // (kernel_body.inl's OutputRun, for outputs bigger than the caches): no read of each
-    // line before it is overwritten. store3's 16-float pieces go out as 64-byte lines; where
-    // the run does not start on a line (`skew` floats past one: 0, 4, 8 or 12, the caller
-    // guarantees 16-byte alignment), each line joins the tail of one piece and the head of
-    // the next (valignd). The partial lines at the run's two ends get ordinary masked
-    // stores: the neighbouring run, on another thread, may write the rest of them.
-    class StreamStore3 {
-    public:
-        explicit StreamStore3(float* out)
-            : next_(out), skew_(static_cast<int>((reinterpret_cast<std::uintptr_t>(out) / sizeof(float)) & 15)) {}
-        void put(V x, V y, V z) {
-            V o[3];
-            interleave3(x, y, z, o);
-            for (const V& piece : o) push(piece);
-        }
-        // The last piece's tail, and the fence that orders the streaming stores before
-        // whatever the caller does next (another thread reading the outputs).
-        void finish() {
-            if (started_ && skew_ != 0)
-                _mm512_mask_storeu_ps(next_ - 16, static_cast<__mmask16>(~((1u << (16 - skew_)) - 1u)), previous_);
-            _mm_sfence();
-        }
-
-    private:
-        float* next_;  // where the next piece's first float goes
-        int skew_;
-        bool started_ = false;
-        V previous_ = _mm512_setzero_ps();
-
-        void push(V piece) {
-            if (skew_ == 0) _mm512_stream_ps(next_, piece);
-            else if (!started_) _mm512_mask_storeu_ps(next_, static_cast<__mmask16>((1u << (16 - skew_)) - 1u), piece);
-            else _mm512_stream_ps(next_ - skew_, joined(piece));
-            previous_ = piece;
-            started_ = true;
-            next_ += 16;
-        }
-        // The previous piece's last skew_ floats, then this piece's first 16 - skew_.
-        V joined(V piece) const {
-            const __m512i p = _mm512_castps_si512(piece), q = _mm512_castps_si512(previous_);
-            switch (skew_) {
-                case 4: return _mm512_castsi512_ps(_mm512_alignr_epi32(p, q, 12));
-                case 8: return _mm512_castsi512_ps(_mm512_alignr_epi32(p, q, 8));
-                default: return _mm512_castsi512_ps(_mm512_alignr_epi32(p, q, 4));
-            }
-        }
-    };
     // storeSlots's scatter (kernel_body.inl): lane l's x y z go to out + 3 * vertex[l]. Two
     // rounds of unpacks leave each 128-bit quarter q of r[k] holding lane 4q + k as x y z 0;
     // each lane is then one 8-byte and one 4-byte store. (A masked 512-bit store per lane
