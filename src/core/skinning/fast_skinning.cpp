@@ -1,6 +1,7 @@
 #include "core/skinning/fast_skinning.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -53,7 +54,8 @@ BlockKernel kernelFor(SimdLevel level) {
 // CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
 int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
 
-// Row kCorRows + j, entry h: q_j . q_h. Plain products and sums (std::fma would be a
+// Row kCorRows + j, entry h: q_j . q_h's sign bit alone (+0 or -0), which the kernel xors
+// into the weight. Plain products and sums (std::fma would be a
 // library call in this file, built for the x86-64 baseline), in a loop over h that the
 // compiler can vectorize: J^2 dot products a frame (324 for an 18-joint rig). The
 // kernel's row path sums its own dot with FMAs, so the two may round a dot of about 1e-7
@@ -66,7 +68,7 @@ void fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
     const float* z = y + stride;
     for (int j = 0; j < corHemisphereRows(joints); ++j) {
         float* row = table.data() + static_cast<std::size_t>(kCorRows + j) * stride;
-        for (int h = 0; h < joints; ++h) row[h] = w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h];
+        for (int h = 0; h < joints; ++h) row[h] = std::copysign(0.0f, w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h]);
     }
 }
 
@@ -101,7 +103,7 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
 
 // LBS's matrices joint by joint, 16 floats each (the table's 12 elements, then zeros), in
 // 64-byte aligned storage: one cache line a joint, for blendWholeMatrices (kernel_args.hpp).
-const float* fillJointMatrices(std::span<const Affine> m, std::vector<float>& storage) {
+float* fillJointMatrices(std::span<const Affine> m, std::vector<float>& storage) {
     storage.assign(m.size() * 16 + 16, 0.0f);
     const auto misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
     float* rows = storage.data() + (misalignment ? (64 - misalignment) / sizeof(float) : 0);
@@ -111,6 +113,13 @@ const float* fillJointMatrices(std::span<const Affine> m, std::vector<float>& st
             for (int r = 0; r < 3; ++r) rows[16 * j + static_cast<std::size_t>(c * 3 + r)] = col[c * 4 + r];
     }
     return rows;
+}
+
+// CoR's palettes read each joint's quaternion from the 4 floats after its matrix in the
+// same line (cor_kernel_body.inl): copied from the table's rows kLbsRows.. .
+void fillCorQuaternions(const std::vector<float>& table, int stride, std::size_t joints, float* rows) {
+    for (std::size_t j = 0; j < joints; ++j)
+        for (int r = 0; r < 4; ++r) rows[16 * j + kLbsRows + r] = table[static_cast<std::size_t>(kLbsRows + r) * stride + j];
 }
 
 // Blocks per thread below which waking another thread costs more than it saves.
@@ -160,6 +169,11 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.jointCount = static_cast<int>(skinTransforms.size());
     thread_local std::vector<float> jointMatrices;
     if (blend == BlendKind::LinearBlend) a.jointMatrices = fillJointMatrices(skinTransforms, jointMatrices);
+    if (a.paletteRow && blend == BlendKind::CenterOfRotation) {
+        float* rows = fillJointMatrices(skinTransforms, jointMatrices);
+        fillCorQuaternions(table, a.tableStride, skinTransforms.size(), rows);
+        a.jointMatrices = rows;
+    }
     a.vertexCount = vertices;
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();

@@ -1,6 +1,8 @@
 // The CoR skinning kernel, written once over a SIMD lane set S like the kernels in
 // kernel_body.inl (whose header comment says what S and the fetch policy F provide; CoR
-// also uses S::twiceReciprocalOrZero(x) = x > 0 ? 2/x : 0).
+// also uses S::twiceReciprocalOrZero(x) = x > 0 ? 2/x : 0, S::fms(a, b, c) = a*b - c,
+// S::fnma(a, b, c) = c - a*b and S::xorSign(w, s), w with its sign bit flipped where s's
+// is set).
 // Included only by the kernels_<isa>.cpp files, after kernel_body.inl, which declares
 // centerOfRotationBlocks for its dispatcher. Its own file so that CoR's kernel and LBS's
 // can be tuned apart.
@@ -17,9 +19,12 @@ namespace {
 // A vertex without a center has p* = v (cor_centers.hpp), which gives LBS exactly.
 //
 // Where the block has a palette (packed_skin.hpp), it blends one broadcast matrix and
-// quaternion per palette joint, as LBS does, and takes each lane's hemisphere sign from
-// the table's hemisphere rows (kernel_args.hpp): one fetch, by the lane's heaviest joint,
-// instead of fetching 16 entries per lane and influence row and a 4-term dot.
+// quaternion per palette joint, as LBS does, read from the joint's 64-byte line of
+// jointMatrices (12 matrix elements, then the quaternion: 16 constant offsets, where the
+// table's rows cost an address computation each), and takes each lane's hemisphere sign
+// from the table's hemisphere rows (kernel_args.hpp): one fetch by the lane's heaviest
+// joint and one xor, instead of fetching 16 entries per lane and influence row and a
+// 4-term dot.
 template <class S, class F, bool kNormals>
 void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;
@@ -40,10 +45,10 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
                 const F pivot(a, S::loadi(a.joints + r0 * kBlock + s));
                 for (std::size_t p = p0; p < p1; ++p) {
                     const V w = S::load(a.paletteWeights + p * kBlock + s);
-                    const float* col = table + a.paletteJoints[p];
-                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(col[e * stride]), m[e]);
-                    const V wq = S::flipSignWhereNegative(w, pivot.get(hemisphere + a.paletteJoints[p] * stride));
-                    for (int e = 0; e < 4; ++e) q[e] = S::fma(wq, S::set1(col[(12 + e) * stride]), q[e]);
+                    const float* line = a.jointMatrices + 16 * static_cast<std::size_t>(a.paletteJoints[p]);
+                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(line[e]), m[e]);
+                    const V wq = S::xorSign(w, pivot.get(hemisphere + a.paletteJoints[p] * stride));
+                    for (int e = 0; e < 4; ++e) q[e] = S::fma(wq, S::set1(line[12 + e]), q[e]);
                 }
             } else {
                 V pivot[4];
@@ -65,17 +70,18 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
                 }
             }
             // The blended quaternion's rotation as a 3x3, normalization folded in
-            // (k = 2 / |q|^2, one division and no square root): 30 operations once, then 9
-            // FMAs per vector, where a quaternion rotation costs 18 per vector.
+            // (k = 2 / |q|^2, one division and no square root), with the products summed
+            // into FMAs: 4 + 2 for k, 6 scaled components, 6 off-diagonal and 5 diagonal
+            // FMAs, 23 operations once, then 9 FMAs per vector, where a quaternion rotation
+            // costs 18 per vector.
             const V k = S::twiceReciprocalOrZero(S::fma(q[0], q[0], S::fma(q[1], q[1], S::fma(q[2], q[2], S::mul(q[3], q[3])))));
             const V kx = S::mul(k, q[1]), ky = S::mul(k, q[2]), kz = S::mul(k, q[3]);
-            const V xx = S::mul(q[1], kx), yy = S::mul(q[2], ky), zz = S::mul(q[3], kz);
-            const V xy = S::mul(q[1], ky), xz = S::mul(q[1], kz), yz = S::mul(q[2], kz);
             const V wx = S::mul(q[0], kx), wy = S::mul(q[0], ky), wz = S::mul(q[0], kz);
             const V one = S::set1(1.0f);
-            const V r00 = S::sub(one, S::add(yy, zz)), r01 = S::sub(xy, wz), r02 = S::add(xz, wy);
-            const V r10 = S::add(xy, wz), r11 = S::sub(one, S::add(xx, zz)), r12 = S::sub(yz, wx);
-            const V r20 = S::sub(xz, wy), r21 = S::add(yz, wx), r22 = S::sub(one, S::add(xx, yy));
+            const V oneMinusXx = S::fnma(q[1], kx, one), oneMinusYy = S::fnma(q[2], ky, one);
+            const V r00 = S::fnma(q[3], kz, oneMinusYy), r01 = S::fms(q[1], ky, wz), r02 = S::fma(q[1], kz, wy);
+            const V r10 = S::fma(q[1], ky, wz), r11 = S::fnma(q[3], kz, oneMinusXx), r12 = S::fms(q[2], kz, wx);
+            const V r20 = S::fms(q[1], kz, wy), r21 = S::fma(q[2], kz, wx), r22 = S::fnma(q[2], ky, oneMinusXx);
             const float* p = a.bindPositions + b * 3 * kBlock + s;
             const float* c = a.centers + b * 3 * kBlock + s;
             const V cx = S::load(c), cy = S::load(c + kBlock), cz = S::load(c + 2 * kBlock);

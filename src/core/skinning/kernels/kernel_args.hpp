@@ -23,8 +23,8 @@ inline constexpr int kBlock = 16;
 //   DQS: 8 rows, the unit dual quaternion (real w x y z, dual w x y z);
 //   CoR: 16 rows, LBS's 12 and then the unit quaternion of M_j's rotation (w x y z);
 //        then, for skeletons of up to kCorPaletteJoints joints, one hemisphere row per
-//        joint: row kCorRows + j, entry h = q_j . q_h, whose sign is the one CoR's blend
-//        gives joint j's weight in a vertex whose heaviest joint is h. With those rows CoR
+//        joint: row kCorRows + j, entry h = the sign bit of q_j . q_h (+0 or -0), the sign
+//        CoR's blend gives joint j's weight in a vertex whose heaviest joint is h. With those rows CoR
 //        reads the blocks' palettes as LBS does; beyond that size (a J x J table each frame)
 //        it reads the rows.
 inline constexpr int kLbsRows = 12;
@@ -64,8 +64,8 @@ struct KernelArgs {
     const float* centers = nullptr;
     const float* table = nullptr;
     int tableStride = 0;
-    // LBS only (always set for it): the same matrices joint by joint, 16 floats each, 64-byte
-    // aligned (above).
+    // LBS (always set for it) and CoR's palettes: the same matrices joint by joint, 16 floats
+    // each, 64-byte aligned (above); for CoR the last 4 hold the joint's quaternion (w x y z).
     const float* jointMatrices = nullptr;
     int jointCount = 0;
     std::size_t vertexCount = 0;

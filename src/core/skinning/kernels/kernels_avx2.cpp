@@ -27,6 +27,10 @@ struct Avx2 {
         const V positive = _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_GT_OQ);
         return _mm256_and_ps(positive, _mm256_div_ps(_mm256_set1_ps(1.0f), _mm256_sqrt_ps(x)));
     }
+    // CoR only (cor_kernel_body.inl).
+    static V fms(V a, V b, V c) { return _mm256_fmsub_ps(a, b, c); }
+    static V fnma(V a, V b, V c) { return _mm256_fnmadd_ps(a, b, c); }
+    static V xorSign(V w, V s) { return _mm256_xor_ps(w, s); }
     static V twiceReciprocalOrZero(V x) {
         const V positive = _mm256_cmp_ps(x, _mm256_setzero_ps(), _CMP_GT_OQ);
         return _mm256_and_ps(positive, _mm256_div_ps(_mm256_set1_ps(2.0f), x));

@@ -28,6 +28,10 @@ struct Avx512 {
         const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
         return _mm512_maskz_div_ps(positive, _mm512_set1_ps(1.0f), _mm512_sqrt_ps(x));
     }
+    // CoR only (cor_kernel_body.inl).
+    static V fms(V a, V b, V c) { return _mm512_fmsub_ps(a, b, c); }
+    static V fnma(V a, V b, V c) { return _mm512_fnmadd_ps(a, b, c); }
+    static V xorSign(V w, V s) { return _mm512_castsi512_ps(_mm512_xor_si512(_mm512_castps_si512(w), _mm512_castps_si512(s))); }
     static V twiceReciprocalOrZero(V x) {
         const __mmask16 positive = _mm512_cmp_ps_mask(x, _mm512_setzero_ps(), _CMP_GT_OQ);
         return _mm512_maskz_div_ps(positive, _mm512_set1_ps(2.0f), x);

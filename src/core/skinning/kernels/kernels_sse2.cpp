@@ -26,6 +26,10 @@ struct Sse2 {
         const V positive = _mm_cmpgt_ps(x, _mm_setzero_ps());
         return _mm_and_ps(positive, _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(x)));
     }
+    // CoR only (cor_kernel_body.inl).
+    static V fms(V a, V b, V c) { return _mm_sub_ps(_mm_mul_ps(a, b), c); }
+    static V fnma(V a, V b, V c) { return _mm_sub_ps(c, _mm_mul_ps(a, b)); }
+    static V xorSign(V w, V s) { return _mm_xor_ps(w, s); }
     static V twiceReciprocalOrZero(V x) {
         const V positive = _mm_cmpgt_ps(x, _mm_setzero_ps());
         return _mm_and_ps(positive, _mm_div_ps(_mm_set1_ps(2.0f), x));
