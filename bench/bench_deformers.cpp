@@ -1,6 +1,8 @@
 // The deformers of issue 14 against the LBS kernel, in the same run, on rigs with a real
 // surface (CoR's centers and delta mush's smoothing need one): the course's Model1 and a
-// closed tube of a million vertices with 4 influences a vertex and 18 joints. Items are
+// closed tube of a million vertices with 4 influences a vertex and 18 joints; and Model1
+// with its vertices ordered by joint set (Model1bySet), whose blocks' palettes hold ~6
+// joints instead of ~16, as PackedSkin's own regrouping will give them. Items are
 // vertices: items_per_second is vertices a second (ns/vertex = 1e9 / that).
 //
 //   bench_deformers --benchmark_filter='Skin/.*/Model1'      every method on Model1
@@ -8,6 +10,7 @@
 //   bench_deformers --benchmark_filter='Psd'                  LBS with 8 pose-space examples
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,8 +27,38 @@ using namespace marionette;
 
 namespace {
 
-enum Rig { kModel1, kTube1M };
-const char* const kRigNames[] = {"Model1", "tube1M"};
+enum Rig { kModel1, kTube1M, kModel1BySet };
+const char* const kRigNames[] = {"Model1", "tube1M", "Model1bySet"};
+
+// The same character with its vertices renumbered so that vertices with the same set of
+// joints are neighbours (triangles remapped; the parts and texture coordinates, which no
+// deformer reads, dropped): each 16-vertex block then blends few joints.
+CharacterPtr orderedByJointSet(const Character& c) {
+    const int n = c.mesh.vertexCount();
+    std::vector<std::vector<std::uint32_t>> sets(n);
+    for (int v = 0; v < n; ++v) {
+        sets[v].assign(c.weights.joints.begin() + c.weights.offsets[v], c.weights.joints.begin() + c.weights.offsets[v + 1]);
+        std::sort(sets[v].begin(), sets[v].end());
+    }
+    std::vector<int> order(n);
+    for (int v = 0; v < n; ++v) order[v] = v;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sets[a] < sets[b]; });
+    auto out = std::make_shared<Character>();
+    out->name = c.name + " by joint set";
+    out->skeleton = c.skeleton;
+    out->inverseBinds = c.inverseBinds;
+    std::vector<std::uint32_t> newIndex(n);
+    for (int i = 0; i < n; ++i) {
+        const int v = order[i];
+        newIndex[v] = static_cast<std::uint32_t>(i);
+        out->mesh.positions.push_back(c.mesh.positions[v]);
+        std::vector<std::pair<std::uint32_t, float>> row;
+        for (std::uint32_t k = c.weights.offsets[v]; k < c.weights.offsets[v + 1]; ++k) row.emplace_back(c.weights.joints[k], c.weights.weights[k]);
+        out->weights.addRow(row);
+    }
+    for (const Triangle& t : c.mesh.triangles) out->mesh.triangles.push_back({newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]});
+    return out;
+}
 
 CharacterPtr rig(Rig which) {
     static std::map<Rig, CharacterPtr> rigs;
@@ -33,6 +66,8 @@ CharacterPtr rig(Rig which) {
     if (c) return c;
     if (which == kModel1) {
         c = loadCharacter(AssetSpec::fromArgument(std::string(MARIONETTE_COURSE_DATA) + "/Model1"));
+    } else if (which == kModel1BySet) {
+        c = orderedByJointSet(*rig(kModel1));
     } else {
         TubeRigSpec spec;
         spec.joints = 18;
@@ -82,6 +117,8 @@ void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
     // The share of blocks with a palette, which LBS and CoR read instead of their rows.
     const auto packed = packedSkin(*c);
     state.counters["palette_blocks"] = double(packed->paletteBlockCount()) / packed->blockCount();
+    // Their mean size (P), which sets the share of the per-block fixed work.
+    state.counters["palette_joints"] = double(packed->paletteJoints().size()) / std::max(1, packed->paletteBlockCount());
 }
 
 // CoR's precomputation on Model1 (13,336 vertices), timed from nothing each time.
@@ -160,7 +197,7 @@ void Psd8(benchmark::State& state, Rig which) {
 // Every method of the table on both rigs, positions and normals, one thread (and two on
 // the big rig): a new method is benchmarked with no edit here.
 const bool kRegistered = [] {
-    for (Rig which : {kModel1, kTube1M})
+    for (Rig which : {kModel1, kTube1M, kModel1BySet})
         for (const SkinningMethod* m : skinningMethods()) {
             auto* b = benchmark::RegisterBenchmark(("Skin/" + std::string(m->id) + "/" + kRigNames[which]).c_str(), skin, m, which);
             b->ArgNames({"threads", "normals"})->Args({1, 1});
