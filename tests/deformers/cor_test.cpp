@@ -276,6 +276,25 @@ TEST(CorKernel, MatchesTheReferenceOnRandomRigs) {
     }
 }
 
+TEST(CorKernel, MatchesTheReferenceWhetherOrNotAWeightFlips) {
+    // Rotations of at most 80 degrees put every pair of joints within 160 degrees of each
+    // other: no quaternion dot is negative, and the kernel takes its path without signs
+    // (kernel_args.hpp, corOneHemisphere). One joint turned by a further 200 degrees has
+    // negative dots with the others, so the vertices it shares flip its weight. Few joints
+    // (the blocks' palettes) and 33 (the rows, read through the chunked permutes).
+    for (const int joints : {6, 33}) {
+        const RandomRig rig = makeRandomRig(1001, 4, joints, 3);
+        std::mt19937 rng(8);
+        std::uniform_real_distribution<float> unit(-1, 1);
+        std::vector<Vec3> centers(rig.positions.size());
+        for (Vec3& c : centers) c = drawVec3(unit, rng);
+        AffineList m = randomRigidTransforms(joints, 1.4f, 4);
+        expectKernelMatches("one hemisphere J" + std::to_string(joints), rig.positions, rig.normals, centers, rig.weights, m);
+        m[2].linear() = (Eigen::AngleAxisf(3.5f, Vec3(0.6f, 0.0f, 0.8f)) * Quat(m[2].linear())).toRotationMatrix();
+        expectKernelMatches("a joint 200 degrees on, J" + std::to_string(joints), rig.positions, rig.normals, centers, rig.weights, m);
+    }
+}
+
 TEST(CorKernel, AFallbackVertexFollowsLbs) {
     // With each vertex's center at the vertex itself, CoR is LBS.
     const RandomRig rig = makeRandomRig(500, 4, 18, 2);

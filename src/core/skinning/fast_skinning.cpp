@@ -54,26 +54,42 @@ BlockKernel kernelFor(SimdLevel level) {
 // CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
 int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
 
-// Row kCorRows + j, entry h: q_j . q_h's sign bit alone (+0 or -0), which the kernel xors
-// into the weight. Plain products and sums (std::fma would be a
-// library call in this file, built for the x86-64 baseline), in a loop over h that the
-// compiler can vectorize: J^2 dot products a frame (324 for an 18-joint rig). The
-// kernel's row path sums its own dot with FMAs, so the two may round a dot of about 1e-7
-// differently: a vertex whose joints are that close to antipodal may take either sign, as
-// the blend is discontinuous there anyway.
-void fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
-    const float* w = table.data() + static_cast<std::size_t>(kLbsRows) * stride;
-    const float* x = w + stride;
-    const float* y = x + stride;
-    const float* z = y + stride;
+// First turns every joint's quaternion to the root's hemisphere (q and -q are the same
+// rotation, and CoR's blend does not change when a joint's sign does). Then row
+// kCorRows + j, entry h: q_j . q_h's sign bit alone (+0 or -0), which the kernel xors into
+// the weight. Plain products and sums (std::fma would be a library call in this file,
+// built for the x86-64 baseline), in a loop over h that the compiler can vectorize: J^2
+// dot products a frame (324 for an 18-joint rig). The kernel's row path sums its own dot
+// with FMAs, so the two may round a dot of about 1e-7 differently: a vertex whose joints
+// are that close to antipodal may take either sign, as the blend is discontinuous there
+// anyway. Returns whether no entry has its sign bit set: then no vertex flips any weight
+// and the kernel skips the signs (kernel_args.hpp, corOneHemisphere).
+bool fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
+    float* w = table.data() + static_cast<std::size_t>(kLbsRows) * stride;
+    float* x = w + stride;
+    float* y = x + stride;
+    float* z = y + stride;
+    for (int j = 1; j < joints; ++j)
+        if (w[j] * w[0] + x[j] * x[0] + y[j] * y[0] + z[j] * z[0] < 0.0f) {
+            w[j] = -w[j];
+            x[j] = -x[j];
+            y[j] = -y[j];
+            z[j] = -z[j];
+        }
+    bool anyNegative = false;
     for (int j = 0; j < corHemisphereRows(joints); ++j) {
         float* row = table.data() + static_cast<std::size_t>(kCorRows + j) * stride;
-        for (int h = 0; h < joints; ++h) row[h] = std::copysign(0.0f, w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h]);
+        for (int h = 0; h < joints; ++h) {
+            row[h] = std::copysign(0.0f, w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h]);
+            anyNegative |= std::signbit(row[h]);
+        }
     }
+    return corHemisphereRows(joints) > 0 && !anyNegative;
 }
 
 // One row per transform element, one entry per joint, zero-padded.
-void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<float>& table, int& stride) {
+// Returns, for CoR, fillCorHemisphereRows's answer (false for the other methods).
+bool fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<float>& table, int& stride) {
     const int joints = static_cast<int>(m.size());
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
@@ -98,7 +114,7 @@ void fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
             for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
         }
     }
-    if (blend == BlendKind::CenterOfRotation) fillCorHemisphereRows(joints, stride, table);
+    return blend == BlendKind::CenterOfRotation && fillCorHemisphereRows(joints, stride, table);
 }
 
 // LBS's matrices joint by joint, 16 floats each (the table's 12 elements, then zeros), in
@@ -148,7 +164,7 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
 
     thread_local std::vector<float> table;
     KernelArgs a;
-    fillJointTable(blend, skinTransforms, table, a.tableStride);
+    a.corOneHemisphere = fillJointTable(blend, skinTransforms, table, a.tableStride);
     a.method = blend == BlendKind::LinearBlend      ? KernelMethod::LinearBlend
                : blend == BlendKind::DualQuaternion ? KernelMethod::DualQuaternion
                                                     : KernelMethod::CenterOfRotation;

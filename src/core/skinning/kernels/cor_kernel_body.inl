@@ -24,9 +24,10 @@ namespace {
 // table's rows cost an address computation each), and takes each lane's hemisphere sign
 // from the table's hemisphere rows (kernel_args.hpp): one fetch by the lane's heaviest
 // joint and one xor, instead of fetching 16 entries per lane and influence row and a
-// 4-term dot.
-template <class S, class F, bool kNormals>
-void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
+// 4-term dot. Where no pair of the joints' quaternions has a negative dot (the table tells,
+// kernel_args.hpp), no weight flips and kFlips = false skips the signs altogether.
+template <class S, class F, bool kNormals, bool kFlips>
+void corBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;
     const float* table = a.table;
     const std::size_t stride = static_cast<std::size_t>(a.tableStride);
@@ -41,14 +42,22 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
             for (V& e : m) e = S::zero();
             for (V& e : q) e = S::zero();
             if (p0 != p1) {
-                // Row r0 holds each lane's heaviest joint: the hemisphere's pivot.
-                const F pivot(a, S::loadi(a.joints + r0 * kBlock + s));
-                for (std::size_t p = p0; p < p1; ++p) {
-                    const V w = S::load(a.paletteWeights + p * kBlock + s);
-                    const float* line = a.jointMatrices + 16 * static_cast<std::size_t>(a.paletteJoints[p]);
-                    for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(line[e]), m[e]);
-                    const V wq = S::xorSign(w, pivot.get(hemisphere + a.paletteJoints[p] * stride));
-                    for (int e = 0; e < 4; ++e) q[e] = S::fma(wq, S::set1(line[12 + e]), q[e]);
+                // signed(w, joint): the weight with the sign the joint takes in each lane.
+                const auto blendPalette = [&](auto signedWeight) {
+                    for (std::size_t p = p0; p < p1; ++p) {
+                        const V w = S::load(a.paletteWeights + p * kBlock + s);
+                        const float* line = a.jointMatrices + 16 * static_cast<std::size_t>(a.paletteJoints[p]);
+                        for (int e = 0; e < 12; ++e) m[e] = S::fma(w, S::set1(line[e]), m[e]);
+                        const V wq = signedWeight(w, a.paletteJoints[p]);
+                        for (int e = 0; e < 4; ++e) q[e] = S::fma(wq, S::set1(line[12 + e]), q[e]);
+                    }
+                };
+                if constexpr (kFlips) {
+                    // Row r0 holds each lane's heaviest joint: the hemisphere's pivot.
+                    const F pivot(a, S::loadi(a.joints + r0 * kBlock + s));
+                    blendPalette([&](V w, std::int32_t j) { return S::xorSign(w, pivot.get(hemisphere + j * stride)); });
+                } else {
+                    blendPalette([](V w, std::int32_t) { return w; });
                 }
             } else {
                 V pivot[4];
@@ -60,11 +69,13 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
                     V d[4];
                     for (int e = 0; e < 4; ++e) d[e] = fetch.get(table + (12 + e) * stride);
                     V wq = w;
-                    if (r == r0) {
-                        for (int e = 0; e < 4; ++e) pivot[e] = d[e];
-                    } else {
-                        const V dot = S::fma(d[0], pivot[0], S::fma(d[1], pivot[1], S::fma(d[2], pivot[2], S::mul(d[3], pivot[3]))));
-                        wq = S::flipSignWhereNegative(w, dot);
+                    if constexpr (kFlips) {
+                        if (r == r0) {
+                            for (int e = 0; e < 4; ++e) pivot[e] = d[e];
+                        } else {
+                            const V dot = S::fma(d[0], pivot[0], S::fma(d[1], pivot[1], S::fma(d[2], pivot[2], S::mul(d[3], pivot[3]))));
+                            wq = S::flipSignWhereNegative(w, dot);
+                        }
                     }
                     for (int e = 0; e < 4; ++e) q[e] = S::fma(wq, d[e], q[e]);
                 }
@@ -105,6 +116,12 @@ void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1)
             }
         }
     }
+}
+
+template <class S, class F, bool kNormals>
+void centerOfRotationBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
+    if (a.corOneHemisphere) corBlocks<S, F, kNormals, false>(a, b0, b1);
+    else corBlocks<S, F, kNormals, true>(a, b0, b1);
 }
 
 }  // namespace
