@@ -6,11 +6,13 @@
 // vertices: items_per_second is vertices a second (ns/vertex = 1e9 / that).
 //
 //   bench_deformers --benchmark_filter='Skin/.*/Model1'      every method on Model1
+//   bench_deformers --benchmark_filter='CorOverLbs'           CoR / LBS, fastest calls, alternating
 //   bench_deformers --benchmark_filter='CorPrecompute'        CoR's precomputation, 1 and 2 threads
 //   bench_deformers --benchmark_filter='Psd'                  LBS with 8 pose-space examples
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -121,6 +123,61 @@ void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
     state.counters["palette_joints"] = double(packed->paletteJoints().size()) / std::max(1, packed->paletteBlockCount());
 }
 
+// The pose above with two joints turned 100 degrees more about opposite directions of one
+// axis: their quaternions' dot is negative whatever their signs, so CoR's kernel takes its
+// path with per-lane hemisphere signs (kernel_args.hpp, corOneHemisphere).
+AffineList posedWithFlips(const Character& c) {
+    AffineList m = posedTransforms(c);
+    const int a = 1, b = c.skeleton.size() - 1;
+    m[a].linear() = (Eigen::AngleAxisf(1.75f, Vec3::UnitX()) * Quat(m[a].linear())).toRotationMatrix();
+    m[b].linear() = (Eigen::AngleAxisf(-1.75f, Vec3::UnitX()) * Quat(m[b].linear())).toRotationMatrix();
+    return m;
+}
+
+// Whether some pair of M_j's rotations has a negative quaternion dot with any signs: as
+// fast_skinning.cpp decides it (each turned to joint 0's hemisphere, then every pair).
+bool weightsCanFlip(const AffineList& m) {
+    std::vector<Quat> q;
+    for (const Affine& t : m) {
+        Quat r(t.linear());
+        if (!q.empty() && r.dot(q[0]) < 0) r.coeffs() = -r.coeffs();
+        q.push_back(r);
+    }
+    for (const Quat& x : q)
+        for (const Quat& y : q)
+            if (x.dot(y) < 0) return true;
+    return false;
+}
+
+// CoR against LBS on a loaded machine: the two calls alternate, each timed alone, and
+// each method keeps its fastest call (the one no other process interrupted), so that both
+// see the same minutes of load; `ratio` is CoR's fastest over LBS's (args: threads; flips:
+// 0 the pose above, whose joints need no sign flip, 1 posedWithFlips).
+void CorOverLbs(benchmark::State& state, Rig which) {
+    const CharacterPtr c = rig(which);
+    const AffineList m = state.range(1) ? posedWithFlips(*c) : posedTransforms(*c);
+    state.counters["flips"] = weightsCanFlip(m);
+    SkinOptions options;
+    options.pool = &pool(static_cast<int>(state.range(0)));
+    options.maxThreads = static_cast<int>(state.range(0));
+    std::vector<Vec3> positions(c->mesh.positions.size()), normals(positions.size());
+    const SkinningMethod* methods[] = {findSkinningMethod("lbs"), findSkinningMethod("cor")};
+    double fastest[2] = {1e30, 1e30};
+    for (const SkinningMethod* method : methods)
+        if (method->prepare) method->prepare(*c);
+    for (auto _ : state)
+        for (int k = 0; k < 2; ++k) {
+            const auto start = std::chrono::steady_clock::now();
+            methods[k]->skin({*c, m, {}}, {positions, normals}, options);
+            benchmark::DoNotOptimize(positions.data());
+            benchmark::ClobberMemory();
+            fastest[k] = std::min(fastest[k], std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        }
+    state.counters["lbs_us"] = fastest[0];
+    state.counters["cor_us"] = fastest[1];
+    state.counters["ratio"] = fastest[1] / fastest[0];
+}
+
 // CoR's precomputation on Model1 (13,336 vertices), timed from nothing each time.
 void CorPrecompute(benchmark::State& state) {
     const CharacterPtr c = rig(kModel1);
@@ -204,6 +261,11 @@ const bool kRegistered = [] {
             if (which == kTube1M) b->Args({2, 1});
             b->Unit(benchmark::kMicrosecond);
         }
+    for (Rig which : {kModel1, kTube1M, kModel1BySet}) {
+        auto* b = benchmark::RegisterBenchmark(("CorOverLbs/" + std::string(kRigNames[which])).c_str(), CorOverLbs, which);
+        b->ArgNames({"threads", "flips"})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(which == kTube1M ? 3.0 : 1.0);
+        if (which == kTube1M) b->Args({2, 0})->Args({2, 1});
+    }
     for (Rig which : {kModel1, kTube1M})
         benchmark::RegisterBenchmark(("Psd8/lbs/" + std::string(kRigNames[which])).c_str(), Psd8, which)
             ->ArgNames({"dense"})
