@@ -1,13 +1,18 @@
 // The deformers of issue 14 against the LBS kernel, in the same run, on rigs with a real
 // surface (CoR's centers and delta mush's smoothing need one): the course's Model1 and a
-// closed tube of a million vertices with 4 influences a vertex and 18 joints. Items are
+// closed tube of a million vertices with 4 influences a vertex and 18 joints; and Model1
+// with its vertices ordered by joint set (Model1bySet), whose blocks' palettes hold ~6
+// joints instead of ~16, as PackedSkin's own regrouping will give them. Items are
 // vertices: items_per_second is vertices a second (ns/vertex = 1e9 / that).
 //
 //   bench_deformers --benchmark_filter='Skin/.*/Model1'      every method on Model1
+//   bench_deformers --benchmark_filter='CorOverLbs'           CoR / LBS, fastest calls, alternating
 //   bench_deformers --benchmark_filter='CorPrecompute'        CoR's precomputation, 1 and 2 threads
 //   bench_deformers --benchmark_filter='Psd'                  LBS with 8 pose-space examples
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <string>
@@ -24,8 +29,38 @@ using namespace marionette;
 
 namespace {
 
-enum Rig { kModel1, kTube1M };
-const char* const kRigNames[] = {"Model1", "tube1M"};
+enum Rig { kModel1, kTube1M, kModel1BySet };
+const char* const kRigNames[] = {"Model1", "tube1M", "Model1bySet"};
+
+// The same character with its vertices renumbered so that vertices with the same set of
+// joints are neighbours (triangles remapped; the parts and texture coordinates, which no
+// deformer reads, dropped): each 16-vertex block then blends few joints.
+CharacterPtr orderedByJointSet(const Character& c) {
+    const int n = c.mesh.vertexCount();
+    std::vector<std::vector<std::uint32_t>> sets(n);
+    for (int v = 0; v < n; ++v) {
+        sets[v].assign(c.weights.joints.begin() + c.weights.offsets[v], c.weights.joints.begin() + c.weights.offsets[v + 1]);
+        std::sort(sets[v].begin(), sets[v].end());
+    }
+    std::vector<int> order(n);
+    for (int v = 0; v < n; ++v) order[v] = v;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sets[a] < sets[b]; });
+    auto out = std::make_shared<Character>();
+    out->name = c.name + " by joint set";
+    out->skeleton = c.skeleton;
+    out->inverseBinds = c.inverseBinds;
+    std::vector<std::uint32_t> newIndex(n);
+    for (int i = 0; i < n; ++i) {
+        const int v = order[i];
+        newIndex[v] = static_cast<std::uint32_t>(i);
+        out->mesh.positions.push_back(c.mesh.positions[v]);
+        std::vector<std::pair<std::uint32_t, float>> row;
+        for (std::uint32_t k = c.weights.offsets[v]; k < c.weights.offsets[v + 1]; ++k) row.emplace_back(c.weights.joints[k], c.weights.weights[k]);
+        out->weights.addRow(row);
+    }
+    for (const Triangle& t : c.mesh.triangles) out->mesh.triangles.push_back({newIndex[t[0]], newIndex[t[1]], newIndex[t[2]]});
+    return out;
+}
 
 CharacterPtr rig(Rig which) {
     static std::map<Rig, CharacterPtr> rigs;
@@ -33,6 +68,8 @@ CharacterPtr rig(Rig which) {
     if (c) return c;
     if (which == kModel1) {
         c = loadCharacter(AssetSpec::fromArgument(std::string(MARIONETTE_COURSE_DATA) + "/Model1"));
+    } else if (which == kModel1BySet) {
+        c = orderedByJointSet(*rig(kModel1));
     } else {
         TubeRigSpec spec;
         spec.joints = 18;
@@ -82,6 +119,63 @@ void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
     // The share of blocks with a palette, which LBS and CoR read instead of their rows.
     const auto packed = packedSkin(*c);
     state.counters["palette_blocks"] = double(packed->paletteBlockCount()) / packed->blockCount();
+    // Their mean size (P), which sets the share of the per-block fixed work.
+    state.counters["palette_joints"] = double(packed->paletteJoints().size()) / std::max(1, packed->paletteBlockCount());
+}
+
+// The pose above with two joints turned 100 degrees more about opposite directions of one
+// axis: their quaternions' dot is negative whatever their signs, so CoR's kernel takes its
+// path with per-lane hemisphere signs (kernel_args.hpp, corOneHemisphere).
+AffineList posedWithFlips(const Character& c) {
+    AffineList m = posedTransforms(c);
+    const int a = 1, b = c.skeleton.size() - 1;
+    m[a].linear() = (Eigen::AngleAxisf(1.75f, Vec3::UnitX()) * Quat(m[a].linear())).toRotationMatrix();
+    m[b].linear() = (Eigen::AngleAxisf(-1.75f, Vec3::UnitX()) * Quat(m[b].linear())).toRotationMatrix();
+    return m;
+}
+
+// Whether some pair of M_j's rotations has a negative quaternion dot with any signs: as
+// fast_skinning.cpp decides it (each turned to joint 0's hemisphere, then every pair).
+bool weightsCanFlip(const AffineList& m) {
+    std::vector<Quat> q;
+    for (const Affine& t : m) {
+        Quat r(t.linear());
+        if (!q.empty() && r.dot(q[0]) < 0) r.coeffs() = -r.coeffs();
+        q.push_back(r);
+    }
+    for (const Quat& x : q)
+        for (const Quat& y : q)
+            if (x.dot(y) < 0) return true;
+    return false;
+}
+
+// CoR against LBS on a loaded machine: the two calls alternate, each timed alone, and
+// each method keeps its fastest call (the one no other process interrupted), so that both
+// see the same minutes of load; `ratio` is CoR's fastest over LBS's (args: threads; flips:
+// 0 the pose above, whose joints need no sign flip, 1 posedWithFlips).
+void CorOverLbs(benchmark::State& state, Rig which) {
+    const CharacterPtr c = rig(which);
+    const AffineList m = state.range(1) ? posedWithFlips(*c) : posedTransforms(*c);
+    state.counters["flips"] = weightsCanFlip(m);
+    SkinOptions options;
+    options.pool = &pool(static_cast<int>(state.range(0)));
+    options.maxThreads = static_cast<int>(state.range(0));
+    std::vector<Vec3> positions(c->mesh.positions.size()), normals(positions.size());
+    const SkinningMethod* methods[] = {findSkinningMethod("lbs"), findSkinningMethod("cor")};
+    double fastest[2] = {1e30, 1e30};
+    for (const SkinningMethod* method : methods)
+        if (method->prepare) method->prepare(*c);
+    for (auto _ : state)
+        for (int k = 0; k < 2; ++k) {
+            const auto start = std::chrono::steady_clock::now();
+            methods[k]->skin({*c, m, {}}, {positions, normals}, options);
+            benchmark::DoNotOptimize(positions.data());
+            benchmark::ClobberMemory();
+            fastest[k] = std::min(fastest[k], std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count());
+        }
+    state.counters["lbs_us"] = fastest[0];
+    state.counters["cor_us"] = fastest[1];
+    state.counters["ratio"] = fastest[1] / fastest[0];
 }
 
 // CoR's precomputation on Model1 (13,336 vertices), timed from nothing each time.
@@ -160,13 +254,18 @@ void Psd8(benchmark::State& state, Rig which) {
 // Every method of the table on both rigs, positions and normals, one thread (and two on
 // the big rig): a new method is benchmarked with no edit here.
 const bool kRegistered = [] {
-    for (Rig which : {kModel1, kTube1M})
+    for (Rig which : {kModel1, kTube1M, kModel1BySet})
         for (const SkinningMethod* m : skinningMethods()) {
             auto* b = benchmark::RegisterBenchmark(("Skin/" + std::string(m->id) + "/" + kRigNames[which]).c_str(), skin, m, which);
             b->ArgNames({"threads", "normals"})->Args({1, 1});
             if (which == kTube1M) b->Args({2, 1});
             b->Unit(benchmark::kMicrosecond);
         }
+    for (Rig which : {kModel1, kTube1M, kModel1BySet}) {
+        auto* b = benchmark::RegisterBenchmark(("CorOverLbs/" + std::string(kRigNames[which])).c_str(), CorOverLbs, which);
+        b->ArgNames({"threads", "flips"})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(which == kTube1M ? 3.0 : 1.0);
+        if (which == kTube1M) b->Args({2, 0})->Args({2, 1});
+    }
     for (Rig which : {kModel1, kTube1M})
         benchmark::RegisterBenchmark(("Psd8/lbs/" + std::string(kRigNames[which])).c_str(), Psd8, which)
             ->ArgNames({"dense"})
