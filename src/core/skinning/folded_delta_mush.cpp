@@ -1,6 +1,7 @@
 #include "core/skinning/folded_delta_mush.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -36,14 +37,11 @@ struct FrameArgs {
     const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
     int joints;
     float *sx, *sy, *sz;  // smoothed positions, per welded vertex (whole blocks)
-    // faces
-    const std::int32_t *ta, *tb, *tc;
-    float *fx, *fy, *fz;  // unnormalized face normals (whole blocks)
     // frames
-    const std::int32_t *vertexWelded, *firstNeighbor;
+    const std::int32_t* vertexWelded;
     const std::int32_t* slotVertex;  // the vertex each lane writes
-    const std::uint32_t* fanRow;
-    const std::int32_t* fan;
+    const std::uint32_t* ringRow;
+    const std::int32_t* ring;  // each lane's fan as chains of welded neighbors (FoldedDeltaMush::ring_)
     const float *dx, *dy, *dz, *mx, *my, *mz;
     std::size_t vertexCount;
     float* outPositions;  // x y z per vertex
@@ -73,25 +71,13 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
     }
 }
 
-__attribute__((always_inline)) inline void faceBlock(const FrameArgs& a, std::size_t b) {
-    const std::size_t o = b * kLanes;
-#pragma omp simd
-    for (int l = 0; l < kLanes; ++l) {
-        const int i = a.ta[o + l], j = a.tb[o + l], k = a.tc[o + l];
-        const float ex = a.sx[j] - a.sx[i], ey = a.sy[j] - a.sy[i], ez = a.sz[j] - a.sz[i];
-        const float gx = a.sx[k] - a.sx[i], gy = a.sy[k] - a.sy[i], gz = a.sz[k] - a.sz[i];
-        a.fx[o + l] = ey * gz - ez * gy;
-        a.fy[o + l] = ez * gx - ex * gz;
-        a.fz[o + l] = ex * gy - ey * gx;
-    }
-}
-
 // A frame the branch-free lanes could not build (a zero or non-finite normal, a tangent
 // too short): DeltaMush::frameAt's fallbacks, in scalar code.
-void frameFallback(const FrameArgs& a, std::size_t v, const Vec3& fanSum, Vec3& tangent, Vec3& bitangent, Vec3& normal) {
+void frameFallback(const FrameArgs& a, std::size_t v, int f, const Vec3& fanSum, Vec3& tangent, Vec3& bitangent,
+                   Vec3& normal) {
     const float len = fanSum.norm();
     normal = len > 0.0f && std::isfinite(len) ? Vec3(fanSum / len) : Vec3::UnitZ();
-    const int w = a.vertexWelded[v], f = a.firstNeighbor[v];
+    const int w = a.vertexWelded[v];
     Vec3 t = Vec3::Zero();
     if (f != w) {
         const Vec3 edge(a.sx[f] - a.sx[w], a.sy[f] - a.sy[w], a.sz[f] - a.sz[w]);
@@ -102,19 +88,38 @@ void frameFallback(const FrameArgs& a, std::size_t v, const Vec3& fanSum, Vec3& 
     bitangent = normal.cross(tangent);
 }
 
+// The smoothed surface's normal at a vertex p straight from its ring, with no face pass:
+// a fan triangle (p, a, b) adds (a - p) x (b - p), the unnormalized face normal that
+// DeltaMush::frameAt sums (any corner's cross product is the same one), and along a
+// chain r_0, r_1, ... of the ring each neighbor's offset r_k - p is gathered once and
+// serves both triangles it is a corner of. The chain's first entry is the first
+// neighbor, whose offset is the tangent's edge.
 __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::size_t b) {
     float nx[kLanes] = {}, ny[kLanes] = {}, nz[kLanes] = {};
-    for (std::uint32_t r = a.fanRow[b]; r < a.fanRow[b + 1]; ++r) {
-        const std::size_t o = std::size_t(r) * kLanes;
+    float sx[kLanes], sy[kLanes], sz[kLanes], e0[kLanes], e1[kLanes], e2[kLanes], cx[kLanes], cy[kLanes], cz[kLanes];
+    const std::size_t o = b * kLanes;
+    const std::uint32_t r0 = a.ringRow[b], r1 = a.ringRow[b + 1];
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+        const int w = a.vertexWelded[o + l], f = a.ring[std::size_t(r0) * kLanes + l];
+        sx[l] = a.sx[w], sy[l] = a.sy[w], sz[l] = a.sz[w];
+        e0[l] = a.sx[f] - sx[l], e1[l] = a.sy[f] - sy[l], e2[l] = a.sz[f] - sz[l];
+        cx[l] = e0[l], cy[l] = e1[l], cz[l] = e2[l];
+    }
+    for (std::uint32_t r = r0 + 1; r < r1; ++r) {
+        const std::size_t ro = std::size_t(r) * kLanes;
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) {
-            const int t = a.fan[o + l];
-            nx[l] += a.fx[t], ny[l] += a.fy[t], nz[l] += a.fz[t];
+            const int k = a.ring[ro + l];
+            const float qx = a.sx[k] - sx[l], qy = a.sy[k] - sy[l], qz = a.sz[k] - sz[l];
+            nx[l] += cy[l] * qz - cz[l] * qy;
+            ny[l] += cz[l] * qx - cx[l] * qz;
+            nz[l] += cx[l] * qy - cy[l] * qx;
+            cx[l] = qx, cy[l] = qy, cz[l] = qz;
         }
     }
     float px[kLanes], py[kLanes], pz[kLanes], qx[kLanes], qy[kLanes], qz[kLanes];
     int ok[kLanes];
-    const std::size_t o = b * kLanes;
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
         const float len2 = nx[l] * nx[l] + ny[l] * ny[l] + nz[l] * nz[l];
@@ -127,19 +132,17 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         constexpr float kLeast = std::numeric_limits<float>::denorm_min();
         const float invN = 1.0f / __builtin_sqrtf(len2 > kLeast ? len2 : kLeast);
         const float n0 = nx[l] * invN, n1 = ny[l] * invN, n2 = nz[l] * invN;
-        const int w = a.vertexWelded[o + l], f = a.firstNeighbor[o + l];
-        const float e0 = a.sx[f] - a.sx[w], e1 = a.sy[f] - a.sy[w], e2 = a.sz[f] - a.sz[w];
-        const float dn = n0 * e0 + n1 * e1 + n2 * e2;
-        float t0 = e0 - dn * n0, t1 = e1 - dn * n1, t2 = e2 - dn * n2;
-        const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0 * e0 + e1 * e1 + e2 * e2;
+        const float dn = n0 * e0[l] + n1 * e1[l] + n2 * e2[l];
+        float t0 = e0[l] - dn * n0, t1 = e1[l] - dn * n1, t2 = e2[l] - dn * n2;
+        const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0[l] * e0[l] + e1[l] * e1[l] + e2[l] * e2[l];
         const int okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
         const float invT = 1.0f / __builtin_sqrtf(tt > kLeast ? tt : kLeast);
         t0 *= invT, t1 *= invT, t2 *= invT;
         const float b0 = n1 * t2 - n2 * t1, b1 = n2 * t0 - n0 * t2, b2 = n0 * t1 - n1 * t0;
         const float d0 = a.dx[o + l], d1 = a.dy[o + l], d2 = a.dz[o + l];
-        px[l] = a.sx[w] + d0 * t0 + d1 * b0 + d2 * n0;
-        py[l] = a.sy[w] + d0 * t1 + d1 * b1 + d2 * n1;
-        pz[l] = a.sz[w] + d0 * t2 + d1 * b2 + d2 * n2;
+        px[l] = sx[l] + d0 * t0 + d1 * b0 + d2 * n0;
+        py[l] = sy[l] + d0 * t1 + d1 * b1 + d2 * n1;
+        pz[l] = sz[l] + d0 * t2 + d1 * b2 + d2 * n2;
         const float m0 = a.mx[o + l], m1 = a.my[o + l], m2 = a.mz[o + l];
         qx[l] = m0 * t0 + m1 * b0 + m2 * n0;
         qy[l] = m0 * t1 + m1 * b1 + m2 * n1;
@@ -150,7 +153,7 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     for (int l = 0; l < lanes; ++l) {
         if (!ok[l]) {
             Vec3 t, bt, n;
-            frameFallback(a, o + l, Vec3(nx[l], ny[l], nz[l]), t, bt, n);
+            frameFallback(a, o + l, a.ring[std::size_t(r0) * kLanes + l], Vec3(nx[l], ny[l], nz[l]), t, bt, n);
             const int w = a.vertexWelded[o + l];
             const Vec3 p = Vec3(a.sx[w], a.sy[w], a.sz[w]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
@@ -166,12 +169,11 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     }
 }
 
-enum class Stage { Blend, Faces, Frames };
+enum class Stage { Blend, Frames };
 
 __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs& a, std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
         if (stage == Stage::Blend) blendBlock(a, b);
-        else if (stage == Stage::Faces) faceBlock(a, b);
         else frameBlock(a, b);
     }
 }
@@ -229,6 +231,49 @@ StageFn stageFor(SimdLevel level) {
     if (level != SimdLevel::Sse2 && simdLevelSupported(SimdLevel::Avx2) && __builtin_cpu_supports("bmi2"))
         return runStageAvx2;
     return runStageBaseline;
+}
+
+// A welded vertex's fan as chains for frameBlock: `pairs` are its triangles' other two
+// corners in the triangle's order (a triangle (w, a, b) is the pair (a, b)); the result
+// is a sequence in which every pair appears once as two consecutive entries and every other
+// two consecutive entries involve `self` (whose offset from itself is zero, so their cross
+// product adds nothing). A closed manifold fan is its ring once round and its first entry
+// again; open fans, fans with flipped triangles and non-manifold ones become several
+// chains, `self` between them. The sequence starts with `first` (the tangent's neighbor).
+std::vector<std::int32_t> fanChains(std::int32_t self, std::int32_t first, std::vector<std::array<std::int32_t, 2>> pairs) {
+    std::vector<std::int32_t> out{first};
+    auto take = [&](std::size_t k) {
+        const std::int32_t end = pairs[k][1];
+        pairs.erase(pairs.begin() + std::ptrdiff_t(k));
+        return end;
+    };
+    auto startingAt = [&](std::int32_t a) {
+        for (std::size_t k = 0; k < pairs.size(); ++k)
+            if (pairs[k][0] == a) return k;
+        return pairs.size();
+    };
+    std::int32_t last = first;
+    if (startingAt(first) == pairs.size()) out.push_back(last = self);
+    while (!pairs.empty()) {
+        std::size_t k = startingAt(last);
+        if (k == pairs.size()) {
+            // A new chain, from a pair that no other pair leads into where there is one
+            // (an open fan's end), so that chains are as long as they can be.
+            k = 0;
+            for (std::size_t c = 0; c < pairs.size(); ++c) {
+                bool ledInto = false;
+                for (const auto& q : pairs) ledInto |= q[1] == pairs[c][0];
+                if (!ledInto) {
+                    k = c;
+                    break;
+                }
+            }
+            if (last != self) out.push_back(self);
+            out.push_back(pairs[k][0]);
+        }
+        out.push_back(last = take(k));
+    }
+    return out;
 }
 
 // One entry of u: a joint and its 4-vector (double while it is built).
@@ -370,16 +415,6 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         }
     }
 
-    // Triangles, padded with (0, 0, 0) to whole blocks and one more.
-    triangleCount_ = d.triangles_.size();
-    const std::size_t paddedTriangles = (triangleCount_ / kLanes + 1) * kLanes;
-    for (auto* v : {&ta_, &tb_, &tc_}) v->assign(paddedTriangles, 0);
-    for (std::size_t t = 0; t < triangleCount_; ++t) {
-        ta_[t] = static_cast<std::int32_t>(d.triangles_[t][0]);
-        tb_[t] = static_cast<std::int32_t>(d.triangles_[t][1]);
-        tc_[t] = static_cast<std::int32_t>(d.triangles_[t][2]);
-    }
-
     // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
     // the rest pose gives the rest mesh back to float rounding of the rest positions, not
     // of ten smoothing passes; its frames and each vertex's delta and normal in them.
@@ -401,12 +436,25 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     std::vector<Vec3> restNormals;
     vertexNormals(mesh.positions, mesh.triangles, restNormals);
 
-    // Vertices in slots: within each window of kSortWindow, sorted by fan size, so that a
-    // block's fan rows pad little (Model1: 7.7 rows a block in mesh order for a mean fan of
-    // 6.0) while the gathers stay near each other (the window keeps the mesh's locality).
-    // Per slot: its vertex, welded vertex, first neighbor, fan, delta, normal.
+    // Each welded vertex's fan as chains of its neighbors (fanChains).
+    std::vector<std::vector<std::int32_t>> chains(wn);
+    for (std::size_t w = 0; w < wn; ++w) {
+        std::vector<std::array<std::int32_t, 2>> pairs;
+        for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k) {
+            const auto& t = d.triangles_[d.fanTriangles_[k]];
+            const int c = t[0] == w ? 0 : t[1] == w ? 1 : 2;
+            pairs.push_back({std::int32_t(t[(c + 1) % 3]), std::int32_t(t[(c + 2) % 3])});
+        }
+        const auto self = static_cast<std::int32_t>(w);
+        chains[w] = fanChains(self, d.offsets_[w + 1] > d.offsets_[w] ? std::int32_t(d.neighbors_[d.offsets_[w]]) : self,
+                              std::move(pairs));
+    }
+
+    // Vertices in slots: within each window of kSortWindow, sorted by chain length, so that
+    // a block's ring rows pad little while the gathers stay near each other (the window
+    // keeps the mesh's locality). Per slot: its vertex, welded vertex, chains, delta, normal.
     constexpr std::size_t kSortWindow = 64 * kLanes;
-    auto fanSize = [&](std::size_t v) { return d.fanOffsets_[d.welded_[v] + 1] - d.fanOffsets_[d.welded_[v]]; };
+    auto fanSize = [&](std::size_t v) { return static_cast<std::uint32_t>(chains[d.welded_[v]].size()); };
     const std::size_t vertexBlocks = blocksOf(n), paddedVertices = vertexBlocks * kLanes;
     slotVertex_.assign(paddedVertices, 0);
     for (std::size_t v = 0; v < n; ++v) slotVertex_[v] = static_cast<std::int32_t>(v);
@@ -414,32 +462,32 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         std::stable_sort(slotVertex_.begin() + s0, slotVertex_.begin() + std::min(n, s0 + kSortWindow),
                          [&](std::int32_t u, std::int32_t v) { return fanSize(u) > fanSize(v); });
     vertexWelded_.assign(paddedVertices, 0);
-    firstNeighbor_.assign(paddedVertices, 0);
     for (auto* v : {&dx_, &dy_, &dz_, &nx_, &ny_, &nz_}) v->assign(paddedVertices, 0.0f);
     for (std::size_t s = 0; s < n; ++s) {
         const std::size_t v = std::size_t(slotVertex_[s]);
         const std::uint32_t w = d.welded_[v];
         vertexWelded_[s] = static_cast<std::int32_t>(w);
-        firstNeighbor_[s] = static_cast<std::int32_t>(d.offsets_[w + 1] > d.offsets_[w] ? d.neighbors_[d.offsets_[w]] : w);
         const DeltaMush::Frame& f = restFrames_[w];
         const Vec3 delta = mesh.positions[v] - Vec3(p[4 * w], p[4 * w + 1], p[4 * w + 2]);
         dx_[s] = f.tangent.dot(delta), dy_[s] = f.bitangent.dot(delta), dz_[s] = f.normal.dot(delta);
         const Vec3& rn = restNormals[v];
         nx_[s] = f.tangent.dot(rn), ny_[s] = f.bitangent.dot(rn), nz_[s] = f.normal.dot(rn);
     }
-    fanRow_.assign(1, 0);
+    // Padding rows repeat the lane's own welded vertex (a zero offset, nothing added);
+    // padding lanes are welded vertex 0's slot 0 (vertexWelded_ 0, ring 0).
+    ringRow_.assign(1, 0);
     for (std::size_t b = 0; b < vertexBlocks; ++b) {
-        std::uint32_t widest = 0;
+        std::uint32_t widest = 1;
         for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s)
             widest = std::max(widest, fanSize(std::size_t(slotVertex_[s])));
-        const std::size_t first = fanRow_.back();
-        fanRow_.push_back(static_cast<std::uint32_t>(first + widest));
-        fan_.resize((first + widest) * kLanes, static_cast<std::int32_t>(triangleCount_));  // a zero normal
+        const std::size_t first = ringRow_.back();
+        ringRow_.push_back(static_cast<std::uint32_t>(first + widest));
+        ring_.resize((first + widest) * kLanes, 0);
         for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s) {
             const std::uint32_t w = d.welded_[std::size_t(slotVertex_[s])];
-            for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k)
-                fan_[(first + k - d.fanOffsets_[w]) * kLanes + (s - b * kLanes)] =
-                    static_cast<std::int32_t>(d.fanTriangles_[k]);
+            const auto& chain = chains[w];
+            for (std::size_t r = 0; r < widest; ++r)
+                ring_[(first + r) * kLanes + (s - b * kLanes)] = r < chain.size() ? chain[r] : std::int32_t(w);
         }
     }
 }
@@ -462,10 +510,9 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     if (n == 0) return;
     // Reused: no allocation per frame once warm. (Named through references: a lambda
     // running on a worker would otherwise see that thread's own thread_local copies.)
-    thread_local std::vector<float> tableBuffer, smoothedBuffer, faceBuffer, deltaBuffer;
+    thread_local std::vector<float> tableBuffer, smoothedBuffer, deltaBuffer;
     std::vector<float>& table = tableBuffer;
     std::vector<float>& smoothed = smoothedBuffer;
-    std::vector<float>& faces = faceBuffer;
     const int J = jointCount_;
     table.resize(12 * std::size_t(J));
     for (int j = 0; j < J; ++j) {
@@ -475,9 +522,8 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
             for (int r = 0; r < 3; ++r) table[(3 * c + r) * std::size_t(J) + j] = l(r, c);
         for (int r = 0; r < 3; ++r) table[(9 + r) * std::size_t(J) + j] = t(r);
     }
-    const std::size_t weldedPadded = smoothedSize_, trianglesPadded = ta_.size();
+    const std::size_t weldedPadded = smoothedSize_;
     smoothed.resize(3 * weldedPadded);
-    faces.resize(3 * trianglesPadded);
 
     FrameArgs a{};
     a.blendRow = blendRow_.data();
@@ -487,11 +533,9 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     a.table = table.data();
     a.joints = J;
     a.sx = smoothed.data(), a.sy = a.sx + weldedPadded, a.sz = a.sy + weldedPadded;
-    a.ta = ta_.data(), a.tb = tb_.data(), a.tc = tc_.data();
-    a.fx = faces.data(), a.fy = a.fx + trianglesPadded, a.fz = a.fy + trianglesPadded;
-    a.vertexWelded = vertexWelded_.data(), a.firstNeighbor = firstNeighbor_.data();
+    a.vertexWelded = vertexWelded_.data();
     a.slotVertex = slotVertex_.data();
-    a.fanRow = fanRow_.data(), a.fan = fan_.data();
+    a.ringRow = ringRow_.data(), a.ring = ring_.data();
     a.dx = dx_.data(), a.dy = dy_.data(), a.dz = dz_.data();
     a.mx = nx_.data(), a.my = ny_.data(), a.mz = nz_.data();
     a.vertexCount = n;
@@ -526,7 +570,6 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     } else {
         parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
     }
-    parallelBlocks(options, trianglesPadded / kLanes, [&](std::size_t b0, std::size_t b1) { run(Stage::Faces, a, b0, b1); });
     parallelBlocks(options, blocksOf(n), [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); });
 }
 

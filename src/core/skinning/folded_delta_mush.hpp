@@ -58,7 +58,7 @@ public:
 private:
     std::shared_ptr<const DeltaMush> mush_;
     int jointCount_ = 0;
-    std::size_t weldedCount_ = 0, triangleCount_ = 0;
+    std::size_t weldedCount_ = 0;
     // The blend, welded vertices in blocks of 16 lanes (blendVertex_: lane -> welded vertex,
     // in order of entry count): block b's entries are rows [blendRow_[b], blendRow_[b + 1]),
     // lane l of row r at r * 16 + l; padding has weight 0.
@@ -67,15 +67,14 @@ private:
     std::size_t smoothedSize_ = 0;  // entries of each smoothed coordinate array (welded vertices, a spare, padding)
     std::vector<std::int32_t> blendJoint_;
     std::vector<float> ux_, uy_, uz_, uw_;
-    // Triangles in welded vertices, padded to whole blocks (and one block more) with
-    // (0, 0, 0), whose normal is zero: the fans' padding points at the first of them.
-    std::vector<std::int32_t> ta_, tb_, tc_;
     // Per vertex, in blocks of 16 as well, in slots (slotVertex_: slot -> vertex, sorted
-    // by fan size within windows of 1024): its welded vertex, that one's first neighbor
-    // (itself when it has none), its fan (rows as in the blend), delta and rest normal.
-    std::vector<std::int32_t> slotVertex_, vertexWelded_, firstNeighbor_;
-    std::vector<std::uint32_t> fanRow_;
-    std::vector<std::int32_t> fan_;
+    // by chain length within windows of 1024): its welded vertex, that one's fan as chains
+    // of welded neighbors starting at its first neighbor (rows as in the blend; the
+    // normal is the sum of consecutive entries' offsets' cross products), delta and rest
+    // normal.
+    std::vector<std::int32_t> slotVertex_, vertexWelded_;
+    std::vector<std::uint32_t> ringRow_;
+    std::vector<std::int32_t> ring_;
     std::vector<float> dx_, dy_, dz_, nx_, ny_, nz_;
     std::vector<DeltaMush::Frame> restFrames_;  // per welded vertex, of the smoothed rest mesh as the blend gives it
 };
