@@ -105,6 +105,43 @@ TEST(FoldedDeltaMush, WithoutPruningItIsTheReferenceToFloatRounding) {
     EXPECT_LT(pruned.meanEntries(), exact.meanEntries());
 }
 
+// The frame stage takes each vertex's normal from its ring of neighbors, as chains; fans
+// that are not one consistently oriented disc (holes, flipped triangles, triangles that
+// touch the surface at one vertex or one edge only) must still sum what the reference's
+// faces sum.
+TEST(FoldedDeltaMush, FansWithHolesFlipsAndStrayTrianglesMatchTheReference) {
+    const CharacterPtr c = tube();
+    Mesh mesh = c->mesh;
+    const std::size_t n = mesh.positions.size(), faces = mesh.triangles.size();
+    std::vector<Triangle> triangles;
+    for (std::size_t t = 0; t < faces; ++t) {
+        if (t % 11 == 3) continue;                              // holes: open fans
+        Triangle tri = mesh.triangles[t];
+        if (t % 7 == 2) std::swap(tri[1], tri[2]);              // flipped: chains break there
+        triangles.push_back(tri);
+    }
+    for (std::uint32_t v = 0; v + 200 < n; v += 97)              // a vertex in two fans (a bowtie)
+        triangles.push_back({v, std::uint32_t(v + 150), std::uint32_t(v + 200)});
+    triangles.push_back(mesh.triangles[5]);                      // a face twice
+    mesh.triangles = triangles;
+    const AffineList m = bentTransforms(*c);
+    std::vector<Vec3> lbs;
+    skinCharacter(method("lbs"), *c, m, lbs);
+    const auto mush = std::make_shared<const DeltaMush>(mesh);
+    std::vector<Vec3> ref(n), refN(n), p(n), pn(n);
+    mush->apply(lbs, ref, refN, {}, {});
+    const double diagonal = 2.0 * boundsOf(mesh.positions).radius();
+    for (SimdLevel simd : {SimdLevel::Sse2, SimdLevel::Avx512}) {
+        SkinOptions options;
+        options.simd = simd;
+        FoldedDeltaMush(mush, mesh, c->weights, 0.0f).apply(m, p, pn, {}, options);
+        for (std::size_t v = 0; v < n; ++v) {
+            ASSERT_LE((p[v] - ref[v]).norm(), 2e-6 * diagonal) << simdLevelName(simd) << " vertex " << v;
+            ASSERT_GE(pn[v].dot(refN[v]), std::cos(2e-3f)) << simdLevelName(simd) << " vertex " << v;
+        }
+    }
+}
+
 TEST(FoldedDeltaMush, CarriesRestOffsetsAsTheReferenceDoes) {
     const CharacterPtr c = tube();
     std::vector<Vec3> offsets(c->mesh.positions.size(), Vec3::Zero());
