@@ -90,10 +90,12 @@ void frameFallback(const FrameArgs& a, std::size_t v, int f, const Vec3& fanSum,
 
 // The smoothed surface's normal at a vertex p straight from its ring, with no face pass:
 // a fan triangle (p, a, b) adds (a - p) x (b - p), the unnormalized face normal that
-// DeltaMush::frameAt sums (any corner's cross product is the same one), and along a
-// chain r_0, r_1, ... of the ring each neighbor's offset r_k - p is gathered once and
-// serves both triangles it is a corner of. The chain's first entry is the first
-// neighbor, whose offset is the tangent's edge.
+// DeltaMush::frameAt sums (any corner's cross product is the same one), and along the
+// ring's cycle r_0, r_1, ..., r_0 (fanChains) each neighbor's offset r_k - p is gathered
+// once and serves both triangles it is a corner of: 7 gathered points a vertex of
+// valence 6 where a face pass and the fan's face normals took about 14. r_0 is the first
+// neighbor, whose offset is also the tangent's edge, and stays in registers to close the
+// cycle.
 __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::size_t b) {
     float nx[kLanes] = {}, ny[kLanes] = {}, nz[kLanes] = {};
     float sx[kLanes], sy[kLanes], sz[kLanes], e0[kLanes], e1[kLanes], e2[kLanes], cx[kLanes], cy[kLanes], cz[kLanes];
@@ -117,6 +119,12 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
             nz[l] += cx[l] * qy - cy[l] * qx;
             cx[l] = qx, cy[l] = qy, cz[l] = qz;
         }
+    }
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {  // the cycle's closing pair: the last entry and the first
+        nx[l] += cy[l] * e2[l] - cz[l] * e1[l];
+        ny[l] += cz[l] * e0[l] - cx[l] * e2[l];
+        nz[l] += cx[l] * e1[l] - cy[l] * e0[l];
     }
     float px[kLanes], py[kLanes], pz[kLanes], qx[kLanes], qy[kLanes], qz[kLanes];
     int ok[kLanes];
@@ -235,11 +243,12 @@ StageFn stageFor(SimdLevel level) {
 
 // A welded vertex's fan as chains for frameBlock: `pairs` are its triangles' other two
 // corners in the triangle's order (a triangle (w, a, b) is the pair (a, b)); the result
-// is a sequence in which every pair appears once as two consecutive entries and every other
-// two consecutive entries involve `self` (whose offset from itself is zero, so their cross
-// product adds nothing). A closed manifold fan is its ring once round and its first entry
-// again; open fans, fans with flipped triangles and non-manifold ones become several
-// chains, `self` between them. The sequence starts with `first` (the tangent's neighbor).
+// is a sequence, read as a cycle, in which every pair appears once as two consecutive
+// entries and every other two consecutive entries involve `self` (whose offset from itself
+// is zero, so their cross product adds nothing). A closed manifold fan is its ring once
+// round; open fans, fans with flipped triangles and non-manifold ones become several
+// chains, `self` between them and at the end. The sequence starts with `first` (the
+// tangent's neighbor).
 std::vector<std::int32_t> fanChains(std::int32_t self, std::int32_t first, std::vector<std::array<std::int32_t, 2>> pairs) {
     std::vector<std::int32_t> out{first};
     auto take = [&](std::size_t k) {
@@ -273,6 +282,11 @@ std::vector<std::int32_t> fanChains(std::int32_t self, std::int32_t first, std::
         }
         out.push_back(last = take(k));
     }
+    // frameBlock closes every sequence from its last entry back to its first: a sequence
+    // that came back to its first entry (a closed fan) leaves that entry out, one row fewer
+    // a vertex; any other ends on `self`, whose zero offset closes nothing.
+    if (out.size() > 1 && out.back() == out.front() && out.front() != self) out.pop_back();
+    else if (out.back() != self) out.push_back(self);
     return out;
 }
 
@@ -473,8 +487,9 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         const Vec3& rn = restNormals[v];
         nx_[s] = f.tangent.dot(rn), ny_[s] = f.bitangent.dot(rn), nz_[s] = f.normal.dot(rn);
     }
-    // Padding rows repeat the lane's own welded vertex (a zero offset, nothing added);
-    // padding lanes are welded vertex 0's slot 0 (vertexWelded_ 0, ring 0).
+    // Padding rows repeat the lane's last entry (the same offset twice adds nothing and
+    // leaves the closing pair as it was); padding lanes are welded vertex 0's slot 0
+    // (vertexWelded_ 0, ring 0).
     ringRow_.assign(1, 0);
     for (std::size_t b = 0; b < vertexBlocks; ++b) {
         std::uint32_t widest = 1;
@@ -487,7 +502,7 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
             const std::uint32_t w = d.welded_[std::size_t(slotVertex_[s])];
             const auto& chain = chains[w];
             for (std::size_t r = 0; r < widest; ++r)
-                ring_[(first + r) * kLanes + (s - b * kLanes)] = r < chain.size() ? chain[r] : std::int32_t(w);
+                ring_[(first + r) * kLanes + (s - b * kLanes)] = chain[std::min(r, chain.size() - 1)];
         }
     }
 }

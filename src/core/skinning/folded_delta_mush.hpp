@@ -10,9 +10,10 @@
 // start from the same identity. Precomputing u_ij once per character (N smoothing passes
 // of each joint's weighted rest positions) turns the N passes over the mesh each frame into
 // one blend of 3x4 matrices with a position per influence, which costs what LBS costs per
-// influence. Then, per frame: one cross product per triangle (the smoothed surface's face
-// normals), each vertex's frame from its fan's sum and its first neighbor, exactly as
-// DeltaMush::apply builds it, and the deltas added back.
+// influence. Then, per frame: each vertex's frame as DeltaMush::apply builds it (the sum
+// of its fan's unnormalized face normals, the tangent towards its first neighbor), with the
+// fan's sum taken straight from the smoothed positions of its ring of neighbors, each
+// gathered once (no face pass), and the deltas added back.
 //
 // What changes against DeltaMush::apply (the reference, which smooths the LBS result pass
 // by pass): the order of float sums, and the pruning of u's tiny entries. An entry that
@@ -69,9 +70,9 @@ private:
     std::vector<float> ux_, uy_, uz_, uw_;
     // Per vertex, in blocks of 16 as well, in slots (slotVertex_: slot -> vertex, sorted
     // by chain length within windows of 1024): its welded vertex, that one's fan as chains
-    // of welded neighbors starting at its first neighbor (rows as in the blend; the
-    // normal is the sum of consecutive entries' offsets' cross products), delta and rest
-    // normal.
+    // of welded neighbors starting at its first neighbor, read as a cycle (rows as in the
+    // blend; the normal is the sum of consecutive entries' offsets' cross products), delta
+    // and rest normal.
     std::vector<std::int32_t> slotVertex_, vertexWelded_;
     std::vector<std::uint32_t> ringRow_;
     std::vector<std::int32_t> ring_;
