@@ -4,6 +4,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <immintrin.h>
 #include <limits>
@@ -36,7 +37,7 @@ struct FrameArgs {
     const float *ux, *uy, *uz, *uw;
     const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
     int joints;
-    float *sx, *sy, *sz;  // smoothed positions, per welded vertex (whole blocks)
+    float* s;  // smoothed positions, per welded vertex (whole blocks): x y z and a spare, 16 bytes each
     // frames
     const std::int32_t* vertexWelded;
     const std::int32_t* slotVertex;  // the vertex each lane writes
@@ -67,7 +68,54 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
     const std::size_t o = b * kLanes;
     for (int l = 0; l < kLanes; ++l) {
         const int w = a.blendVertex[o + l];
-        a.sx[w] = x[l], a.sy[w] = y[l], a.sz[w] = z[l];
+        a.s[4 * w] = x[l], a.s[4 * w + 1] = y[l], a.s[4 * w + 2] = z[l];
+    }
+}
+
+// 16 lanes' smoothed positions, lane l's from welded vertex index[l]: as 16-byte rows
+// (x y z spare), 8 lanes from 8 loads and a 4x4 transpose in each half of a 256-bit
+// register, where a gather per coordinate costs 24 loads' worth (gathers are slow on
+// AMD's cores and not fast on Intel's). The baseline reads them one by one.
+// (GCC's generic vectors, not intrinsics: they inline into each instruction set's copy.)
+using Row4 = float __attribute__((vector_size(16)));
+using Row8 = float __attribute__((vector_size(32)));
+
+__attribute__((always_inline)) inline Row8 twoRows(const float* s, std::int32_t lo, std::int32_t hi) {
+    Row4 a, b;
+    std::memcpy(&a, s + 4 * std::size_t(lo), sizeof a);
+    std::memcpy(&b, s + 4 * std::size_t(hi), sizeof b);
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+__attribute__((always_inline)) inline void loadPointsTransposed(const float* s, const std::int32_t* index, float* x, float* y,
+                                                                float* z) {
+    for (int h = 0; h < kLanes; h += 8) {
+        const std::int32_t* i = index + h;
+        // r_k: lanes k and k + 4, x y z spare each; then the 4x4 transpose in each half.
+        const Row8 r0 = twoRows(s, i[0], i[4]), r1 = twoRows(s, i[1], i[5]), r2 = twoRows(s, i[2], i[6]),
+                   r3 = twoRows(s, i[3], i[7]);
+        const Row8 t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);  // x0 x1 y0 y1 | x4 x5 y4 y5
+        const Row8 t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);  // z0 z1 . . | z4 z5 . .
+        const Row8 t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
+        const Row8 t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
+        const Row8 xs = __builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13);
+        const Row8 ys = __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15);
+        const Row8 zs = __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13);
+        std::memcpy(x + h, &xs, sizeof xs);
+        std::memcpy(y + h, &ys, sizeof ys);
+        std::memcpy(z + h, &zs, sizeof zs);
+    }
+}
+
+template <bool kVectorLoads>
+__attribute__((always_inline)) inline void loadPoints(const float* s, const std::int32_t* index, float* x, float* y, float* z) {
+    if constexpr (kVectorLoads) {
+        loadPointsTransposed(s, index, x, y, z);
+    } else {
+        for (int l = 0; l < kLanes; ++l) {
+            const float* p = s + 4 * std::size_t(index[l]);
+            x[l] = p[0], y[l] = p[1], z[l] = p[2];
+        }
     }
 }
 
@@ -80,7 +128,7 @@ void frameFallback(const FrameArgs& a, std::size_t v, int f, const Vec3& fanSum,
     const int w = a.vertexWelded[v];
     Vec3 t = Vec3::Zero();
     if (f != w) {
-        const Vec3 edge(a.sx[f] - a.sx[w], a.sy[f] - a.sy[w], a.sz[f] - a.sz[w]);
+        const Vec3 edge(a.s[4 * f] - a.s[4 * w], a.s[4 * f + 1] - a.s[4 * w + 1], a.s[4 * f + 2] - a.s[4 * w + 2]);
         t = edge - normal.dot(edge) * normal;
         if (!(t.norm() > 1e-6f * edge.norm())) t = Vec3::Zero();
     }
@@ -96,24 +144,25 @@ void frameFallback(const FrameArgs& a, std::size_t v, int f, const Vec3& fanSum,
 // valence 6 where a face pass and the fan's face normals took about 14. r_0 is the first
 // neighbor, whose offset is also the tangent's edge, and stays in registers to close the
 // cycle.
+template <bool kVectorLoads>
 __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::size_t b) {
     float nx[kLanes] = {}, ny[kLanes] = {}, nz[kLanes] = {};
     float sx[kLanes], sy[kLanes], sz[kLanes], e0[kLanes], e1[kLanes], e2[kLanes], cx[kLanes], cy[kLanes], cz[kLanes];
+    float gx[kLanes], gy[kLanes], gz[kLanes];
     const std::size_t o = b * kLanes;
     const std::uint32_t r0 = a.ringRow[b], r1 = a.ringRow[b + 1];
+    loadPoints<kVectorLoads>(a.s, a.vertexWelded + o, sx, sy, sz);
+    loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r0) * kLanes, e0, e1, e2);
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
-        const int w = a.vertexWelded[o + l], f = a.ring[std::size_t(r0) * kLanes + l];
-        sx[l] = a.sx[w], sy[l] = a.sy[w], sz[l] = a.sz[w];
-        e0[l] = a.sx[f] - sx[l], e1[l] = a.sy[f] - sy[l], e2[l] = a.sz[f] - sz[l];
+        e0[l] -= sx[l], e1[l] -= sy[l], e2[l] -= sz[l];
         cx[l] = e0[l], cy[l] = e1[l], cz[l] = e2[l];
     }
     for (std::uint32_t r = r0 + 1; r < r1; ++r) {
-        const std::size_t ro = std::size_t(r) * kLanes;
+        loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r) * kLanes, gx, gy, gz);
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) {
-            const int k = a.ring[ro + l];
-            const float qx = a.sx[k] - sx[l], qy = a.sy[k] - sy[l], qz = a.sz[k] - sz[l];
+            const float qx = gx[l] - sx[l], qy = gy[l] - sy[l], qz = gz[l] - sz[l];
             nx[l] += cy[l] * qz - cz[l] * qy;
             ny[l] += cz[l] * qx - cx[l] * qz;
             nz[l] += cx[l] * qy - cy[l] * qx;
@@ -163,7 +212,7 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
             Vec3 t, bt, n;
             frameFallback(a, o + l, a.ring[std::size_t(r0) * kLanes + l], Vec3(nx[l], ny[l], nz[l]), t, bt, n);
             const int w = a.vertexWelded[o + l];
-            const Vec3 p = Vec3(a.sx[w], a.sy[w], a.sz[w]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
+            const Vec3 p = Vec3(sx[l], sy[l], sz[l]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
             px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
         }
@@ -179,10 +228,11 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
 
 enum class Stage { Blend, Frames };
 
+template <bool kVectorLoads>
 __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs& a, std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
         if (stage == Stage::Blend) blendBlock(a, b);
-        else frameBlock(a, b);
+        else frameBlock<kVectorLoads>(a, b);
     }
 }
 
@@ -192,12 +242,12 @@ __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs
 // tuning changes only instruction choice and scheduling, never which CPUs can run the code.
 using StageFn = void (*)(Stage, const FrameArgs&, std::size_t, std::size_t);
 __attribute__((target("arch=x86-64-v4,tune=icelake-server"))) void runStageAvx512(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
-    runStage(s, a, b0, b1);
+    runStage<true>(s, a, b0, b1);
 }
 __attribute__((target("arch=x86-64-v3,tune=skylake"))) void runStageAvx2(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
-    runStage(s, a, b0, b1);
+    runStage<true>(s, a, b0, b1);
 }
-void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage(s, a, b0, b1); }
+void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage<false>(s, a, b0, b1); }
 
 // The blend on AVX-512 when the joints fit one 32-entry table row: each of the 12 rows
 // lives in two registers for the whole call, and a lane's entry is a register permute by
@@ -225,7 +275,7 @@ __attribute__((target("arch=x86-64-v4"))) void blendPermute32(const FrameArgs& a
         const std::size_t o = b * kLanes;
         for (int l = 0; l < kLanes; ++l) {
             const int w = a.blendVertex[o + l];
-            a.sx[w] = xs[l], a.sy[w] = ys[l], a.sz[w] = zs[l];
+            a.s[4 * w] = xs[l], a.s[4 * w + 1] = ys[l], a.s[4 * w + 2] = zs[l];
         }
     }
 }
@@ -432,7 +482,7 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
     // the rest pose gives the rest mesh back to float rounding of the rest positions, not
     // of ten smoothing passes; its frames and each vertex's delta and normal in them.
-    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(3 * smoothedSize_);
+    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(4 * smoothedSize_);
     for (int e : {0, 4, 8}) std::fill_n(identity.begin() + e * std::size_t(jointCount_), jointCount_, 1.0f);
     FrameArgs blend{};
     blend.blendRow = blendRow_.data();
@@ -441,10 +491,10 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     blend.ux = ux_.data(), blend.uy = uy_.data(), blend.uz = uz_.data(), blend.uw = uw_.data();
     blend.table = identity.data();
     blend.joints = jointCount_;
-    blend.sx = smoothedRest.data(), blend.sy = blend.sx + smoothedSize_, blend.sz = blend.sy + smoothedSize_;
+    blend.s = smoothedRest.data();
     runStageBaseline(Stage::Blend, blend, 0, weldedBlocks);
     std::vector<float> p(4 * wn, 0.0f);
-    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.sx[w], p[4 * w + 1] = blend.sy[w], p[4 * w + 2] = blend.sz[w];
+    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.s[4 * w], p[4 * w + 1] = blend.s[4 * w + 1], p[4 * w + 2] = blend.s[4 * w + 2];
     restFrames_.resize(wn);
     for (std::size_t w = 0; w < wn; ++w) restFrames_[w] = d.frameAt(p, static_cast<std::uint32_t>(w));
     std::vector<Vec3> restNormals;
@@ -538,7 +588,7 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
         for (int r = 0; r < 3; ++r) table[(9 + r) * std::size_t(J) + j] = t(r);
     }
     const std::size_t weldedPadded = smoothedSize_;
-    smoothed.resize(3 * weldedPadded);
+    smoothed.resize(4 * weldedPadded);
 
     FrameArgs a{};
     a.blendRow = blendRow_.data();
@@ -547,7 +597,7 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     a.ux = ux_.data(), a.uy = uy_.data(), a.uz = uz_.data(), a.uw = uw_.data();
     a.table = table.data();
     a.joints = J;
-    a.sx = smoothed.data(), a.sy = a.sx + weldedPadded, a.sz = a.sy + weldedPadded;
+    a.s = smoothed.data();
     a.vertexWelded = vertexWelded_.data();
     a.slotVertex = slotVertex_.data();
     a.ringRow = ringRow_.data(), a.ring = ring_.data();
