@@ -64,10 +64,15 @@ TEST(FoldedDeltaMush, MatchesTheReferenceOnTheCourseModels) {
     SKIP_WITHOUT_COURSE_DATA();
     for (int model = 1; model <= 4; ++model) {
         const CharacterPtr c = loadCourseModel(model);
-        const Gap gap = compare(*c, bentTransforms(*c), {});
-        // Measured: at most 7e-6 of the diagonal and 1.1e-3 radians (0.06 degrees).
-        EXPECT_LE(gap.position, 1.5e-5) << "Model" << model;
-        EXPECT_LE(gap.normal, 2e-3) << "Model" << model;
+        // All threads (the stages one after the other) and one (interleaved, chunk by chunk).
+        for (int threads : {0, 1}) {
+            SkinOptions options;
+            options.maxThreads = threads;
+            const Gap gap = compare(*c, bentTransforms(*c), options);
+            // Measured: at most 7e-6 of the diagonal and 1.1e-3 radians (0.06 degrees).
+            EXPECT_LE(gap.position, 1.5e-5) << "Model" << model << ", threads " << threads;
+            EXPECT_LE(gap.normal, 2e-3) << "Model" << model << ", threads " << threads;
+        }
     }
 }
 
