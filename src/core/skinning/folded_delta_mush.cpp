@@ -80,20 +80,16 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
 using Row4 = float __attribute__((vector_size(16)));
 using Row8 = float __attribute__((vector_size(32)));
 
-__attribute__((always_inline)) inline Row8 twoRows(const float* s, std::int32_t lo, std::int32_t hi) {
-    Row4 a, b;
-    std::memcpy(&a, s + 4 * std::size_t(lo), sizeof a);
-    std::memcpy(&b, s + 4 * std::size_t(hi), sizeof b);
-    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-}
-
 __attribute__((always_inline)) inline void loadPointsTransposed(const float* s, const std::int32_t* index, float* x, float* y,
                                                                 float* z) {
     for (int h = 0; h < kLanes; h += 8) {
-        const std::int32_t* i = index + h;
+        Row4 p[8];
+        for (int l = 0; l < 8; ++l) std::memcpy(&p[l], s + 4 * std::size_t(index[h + l]), sizeof p[l]);
         // r_k: lanes k and k + 4, x y z spare each; then the 4x4 transpose in each half.
-        const Row8 r0 = twoRows(s, i[0], i[4]), r1 = twoRows(s, i[1], i[5]), r2 = twoRows(s, i[2], i[6]),
-                   r3 = twoRows(s, i[3], i[7]);
+        const Row8 r0 = __builtin_shufflevector(p[0], p[4], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r1 = __builtin_shufflevector(p[1], p[5], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r2 = __builtin_shufflevector(p[2], p[6], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r3 = __builtin_shufflevector(p[3], p[7], 0, 1, 2, 3, 4, 5, 6, 7);
         const Row8 t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);  // x0 x1 y0 y1 | x4 x5 y4 y5
         const Row8 t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);  // z0 z1 . . | z4 z5 . .
         const Row8 t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
@@ -211,7 +207,6 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         if (!ok[l]) {
             Vec3 t, bt, n;
             frameFallback(a, o + l, a.ring[std::size_t(r0) * kLanes + l], Vec3(nx[l], ny[l], nz[l]), t, bt, n);
-            const int w = a.vertexWelded[o + l];
             const Vec3 p = Vec3(sx[l], sy[l], sz[l]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
             px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
