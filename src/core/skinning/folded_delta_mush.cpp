@@ -1,8 +1,10 @@
 #include "core/skinning/folded_delta_mush.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <immintrin.h>
 #include <limits>
@@ -35,15 +37,12 @@ struct FrameArgs {
     const float *ux, *uy, *uz, *uw;
     const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
     int joints;
-    float *sx, *sy, *sz;  // smoothed positions, per welded vertex (whole blocks)
-    // faces
-    const std::int32_t *ta, *tb, *tc;
-    float *fx, *fy, *fz;  // unnormalized face normals (whole blocks)
+    float* s;  // smoothed positions, per welded vertex (whole blocks): x y z and a spare, 16 bytes each
     // frames
-    const std::int32_t *vertexWelded, *firstNeighbor;
+    const std::int32_t* vertexWelded;
     const std::int32_t* slotVertex;  // the vertex each lane writes
-    const std::uint32_t* fanRow;
-    const std::int32_t* fan;
+    const std::uint32_t* ringRow;
+    const std::int32_t* ring;  // each lane's fan as chains of welded neighbors (FoldedDeltaMush::ring_)
     const float *dx, *dy, *dz, *mx, *my, *mz;
     std::size_t vertexCount;
     float* outPositions;  // x y z per vertex
@@ -69,32 +68,63 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
     const std::size_t o = b * kLanes;
     for (int l = 0; l < kLanes; ++l) {
         const int w = a.blendVertex[o + l];
-        a.sx[w] = x[l], a.sy[w] = y[l], a.sz[w] = z[l];
+        a.s[4 * w] = x[l], a.s[4 * w + 1] = y[l], a.s[4 * w + 2] = z[l];
     }
 }
 
-__attribute__((always_inline)) inline void faceBlock(const FrameArgs& a, std::size_t b) {
-    const std::size_t o = b * kLanes;
-#pragma omp simd
-    for (int l = 0; l < kLanes; ++l) {
-        const int i = a.ta[o + l], j = a.tb[o + l], k = a.tc[o + l];
-        const float ex = a.sx[j] - a.sx[i], ey = a.sy[j] - a.sy[i], ez = a.sz[j] - a.sz[i];
-        const float gx = a.sx[k] - a.sx[i], gy = a.sy[k] - a.sy[i], gz = a.sz[k] - a.sz[i];
-        a.fx[o + l] = ey * gz - ez * gy;
-        a.fy[o + l] = ez * gx - ex * gz;
-        a.fz[o + l] = ex * gy - ey * gx;
+// 16 lanes' smoothed positions, lane l's from welded vertex index[l]: as 16-byte rows
+// (x y z spare), 8 lanes from 8 loads and a 4x4 transpose in each half of a 256-bit
+// register, where a gather per coordinate costs 24 loads' worth (gathers are slow on
+// AMD's cores and not fast on Intel's). The baseline reads them one by one.
+// (GCC's generic vectors, not intrinsics: they inline into each instruction set's copy.)
+using Row4 = float __attribute__((vector_size(16)));
+using Row8 = float __attribute__((vector_size(32)));
+
+__attribute__((always_inline)) inline void loadPointsTransposed(const float* s, const std::int32_t* index, float* x, float* y,
+                                                                float* z) {
+    for (int h = 0; h < kLanes; h += 8) {
+        Row4 p[8];
+        for (int l = 0; l < 8; ++l) std::memcpy(&p[l], s + 4 * std::size_t(index[h + l]), sizeof p[l]);
+        // r_k: lanes k and k + 4, x y z spare each; then the 4x4 transpose in each half.
+        const Row8 r0 = __builtin_shufflevector(p[0], p[4], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r1 = __builtin_shufflevector(p[1], p[5], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r2 = __builtin_shufflevector(p[2], p[6], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 r3 = __builtin_shufflevector(p[3], p[7], 0, 1, 2, 3, 4, 5, 6, 7);
+        const Row8 t0 = __builtin_shufflevector(r0, r1, 0, 8, 1, 9, 4, 12, 5, 13);  // x0 x1 y0 y1 | x4 x5 y4 y5
+        const Row8 t1 = __builtin_shufflevector(r0, r1, 2, 10, 3, 11, 6, 14, 7, 15);  // z0 z1 . . | z4 z5 . .
+        const Row8 t2 = __builtin_shufflevector(r2, r3, 0, 8, 1, 9, 4, 12, 5, 13);
+        const Row8 t3 = __builtin_shufflevector(r2, r3, 2, 10, 3, 11, 6, 14, 7, 15);
+        const Row8 xs = __builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13);
+        const Row8 ys = __builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15);
+        const Row8 zs = __builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13);
+        std::memcpy(x + h, &xs, sizeof xs);
+        std::memcpy(y + h, &ys, sizeof ys);
+        std::memcpy(z + h, &zs, sizeof zs);
+    }
+}
+
+template <bool kVectorLoads>
+__attribute__((always_inline)) inline void loadPoints(const float* s, const std::int32_t* index, float* x, float* y, float* z) {
+    if constexpr (kVectorLoads) {
+        loadPointsTransposed(s, index, x, y, z);
+    } else {
+        for (int l = 0; l < kLanes; ++l) {
+            const float* p = s + 4 * std::size_t(index[l]);
+            x[l] = p[0], y[l] = p[1], z[l] = p[2];
+        }
     }
 }
 
 // A frame the branch-free lanes could not build (a zero or non-finite normal, a tangent
 // too short): DeltaMush::frameAt's fallbacks, in scalar code.
-void frameFallback(const FrameArgs& a, std::size_t v, const Vec3& fanSum, Vec3& tangent, Vec3& bitangent, Vec3& normal) {
+void frameFallback(const FrameArgs& a, std::size_t v, int f, const Vec3& fanSum, Vec3& tangent, Vec3& bitangent,
+                   Vec3& normal) {
     const float len = fanSum.norm();
     normal = len > 0.0f && std::isfinite(len) ? Vec3(fanSum / len) : Vec3::UnitZ();
-    const int w = a.vertexWelded[v], f = a.firstNeighbor[v];
+    const int w = a.vertexWelded[v];
     Vec3 t = Vec3::Zero();
     if (f != w) {
-        const Vec3 edge(a.sx[f] - a.sx[w], a.sy[f] - a.sy[w], a.sz[f] - a.sz[w]);
+        const Vec3 edge(a.s[4 * f] - a.s[4 * w], a.s[4 * f + 1] - a.s[4 * w + 1], a.s[4 * f + 2] - a.s[4 * w + 2]);
         t = edge - normal.dot(edge) * normal;
         if (!(t.norm() > 1e-6f * edge.norm())) t = Vec3::Zero();
     }
@@ -102,19 +132,47 @@ void frameFallback(const FrameArgs& a, std::size_t v, const Vec3& fanSum, Vec3& 
     bitangent = normal.cross(tangent);
 }
 
+// The smoothed surface's normal at a vertex p straight from its ring, with no face pass:
+// a fan triangle (p, a, b) adds (a - p) x (b - p), the unnormalized face normal that
+// DeltaMush::frameAt sums (any corner's cross product is the same one), and along the
+// ring's cycle r_0, r_1, ..., r_0 (fanChains) each neighbor's offset r_k - p is gathered
+// once and serves both triangles it is a corner of: 7 gathered points a vertex of
+// valence 6 where a face pass and the fan's face normals took about 14. r_0 is the first
+// neighbor, whose offset is also the tangent's edge, and stays in registers to close the
+// cycle.
+template <bool kVectorLoads>
 __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::size_t b) {
     float nx[kLanes] = {}, ny[kLanes] = {}, nz[kLanes] = {};
-    for (std::uint32_t r = a.fanRow[b]; r < a.fanRow[b + 1]; ++r) {
-        const std::size_t o = std::size_t(r) * kLanes;
+    float sx[kLanes], sy[kLanes], sz[kLanes], e0[kLanes], e1[kLanes], e2[kLanes], cx[kLanes], cy[kLanes], cz[kLanes];
+    float gx[kLanes], gy[kLanes], gz[kLanes];
+    const std::size_t o = b * kLanes;
+    const std::uint32_t r0 = a.ringRow[b], r1 = a.ringRow[b + 1];
+    loadPoints<kVectorLoads>(a.s, a.vertexWelded + o, sx, sy, sz);
+    loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r0) * kLanes, e0, e1, e2);
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+        e0[l] -= sx[l], e1[l] -= sy[l], e2[l] -= sz[l];
+        cx[l] = e0[l], cy[l] = e1[l], cz[l] = e2[l];
+    }
+    for (std::uint32_t r = r0 + 1; r < r1; ++r) {
+        loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r) * kLanes, gx, gy, gz);
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) {
-            const int t = a.fan[o + l];
-            nx[l] += a.fx[t], ny[l] += a.fy[t], nz[l] += a.fz[t];
+            const float qx = gx[l] - sx[l], qy = gy[l] - sy[l], qz = gz[l] - sz[l];
+            nx[l] += cy[l] * qz - cz[l] * qy;
+            ny[l] += cz[l] * qx - cx[l] * qz;
+            nz[l] += cx[l] * qy - cy[l] * qx;
+            cx[l] = qx, cy[l] = qy, cz[l] = qz;
         }
+    }
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {  // the cycle's closing pair: the last entry and the first
+        nx[l] += cy[l] * e2[l] - cz[l] * e1[l];
+        ny[l] += cz[l] * e0[l] - cx[l] * e2[l];
+        nz[l] += cx[l] * e1[l] - cy[l] * e0[l];
     }
     float px[kLanes], py[kLanes], pz[kLanes], qx[kLanes], qy[kLanes], qz[kLanes];
     int ok[kLanes];
-    const std::size_t o = b * kLanes;
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
         const float len2 = nx[l] * nx[l] + ny[l] * ny[l] + nz[l] * nz[l];
@@ -127,19 +185,17 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         constexpr float kLeast = std::numeric_limits<float>::denorm_min();
         const float invN = 1.0f / __builtin_sqrtf(len2 > kLeast ? len2 : kLeast);
         const float n0 = nx[l] * invN, n1 = ny[l] * invN, n2 = nz[l] * invN;
-        const int w = a.vertexWelded[o + l], f = a.firstNeighbor[o + l];
-        const float e0 = a.sx[f] - a.sx[w], e1 = a.sy[f] - a.sy[w], e2 = a.sz[f] - a.sz[w];
-        const float dn = n0 * e0 + n1 * e1 + n2 * e2;
-        float t0 = e0 - dn * n0, t1 = e1 - dn * n1, t2 = e2 - dn * n2;
-        const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0 * e0 + e1 * e1 + e2 * e2;
+        const float dn = n0 * e0[l] + n1 * e1[l] + n2 * e2[l];
+        float t0 = e0[l] - dn * n0, t1 = e1[l] - dn * n1, t2 = e2[l] - dn * n2;
+        const float tt = t0 * t0 + t1 * t1 + t2 * t2, ee = e0[l] * e0[l] + e1[l] * e1[l] + e2[l] * e2[l];
         const int okTangent = tt > 1e-12f * ee;  // |t| > 1e-6 |e|, as frameAt asks
         const float invT = 1.0f / __builtin_sqrtf(tt > kLeast ? tt : kLeast);
         t0 *= invT, t1 *= invT, t2 *= invT;
         const float b0 = n1 * t2 - n2 * t1, b1 = n2 * t0 - n0 * t2, b2 = n0 * t1 - n1 * t0;
         const float d0 = a.dx[o + l], d1 = a.dy[o + l], d2 = a.dz[o + l];
-        px[l] = a.sx[w] + d0 * t0 + d1 * b0 + d2 * n0;
-        py[l] = a.sy[w] + d0 * t1 + d1 * b1 + d2 * n1;
-        pz[l] = a.sz[w] + d0 * t2 + d1 * b2 + d2 * n2;
+        px[l] = sx[l] + d0 * t0 + d1 * b0 + d2 * n0;
+        py[l] = sy[l] + d0 * t1 + d1 * b1 + d2 * n1;
+        pz[l] = sz[l] + d0 * t2 + d1 * b2 + d2 * n2;
         const float m0 = a.mx[o + l], m1 = a.my[o + l], m2 = a.mz[o + l];
         qx[l] = m0 * t0 + m1 * b0 + m2 * n0;
         qy[l] = m0 * t1 + m1 * b1 + m2 * n1;
@@ -150,9 +206,8 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     for (int l = 0; l < lanes; ++l) {
         if (!ok[l]) {
             Vec3 t, bt, n;
-            frameFallback(a, o + l, Vec3(nx[l], ny[l], nz[l]), t, bt, n);
-            const int w = a.vertexWelded[o + l];
-            const Vec3 p = Vec3(a.sx[w], a.sy[w], a.sz[w]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
+            frameFallback(a, o + l, a.ring[std::size_t(r0) * kLanes + l], Vec3(nx[l], ny[l], nz[l]), t, bt, n);
+            const Vec3 p = Vec3(sx[l], sy[l], sz[l]) + a.dx[o + l] * t + a.dy[o + l] * bt + a.dz[o + l] * n;
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
             px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
         }
@@ -166,13 +221,13 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     }
 }
 
-enum class Stage { Blend, Faces, Frames };
+enum class Stage { Blend, Frames };
 
+template <bool kVectorLoads>
 __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs& a, std::size_t b0, std::size_t b1) {
     for (std::size_t b = b0; b < b1; ++b) {
         if (stage == Stage::Blend) blendBlock(a, b);
-        else if (stage == Stage::Faces) faceBlock(a, b);
-        else frameBlock(a, b);
+        else frameBlock<kVectorLoads>(a, b);
     }
 }
 
@@ -182,12 +237,12 @@ __attribute__((always_inline)) inline void runStage(Stage stage, const FrameArgs
 // tuning changes only instruction choice and scheduling, never which CPUs can run the code.
 using StageFn = void (*)(Stage, const FrameArgs&, std::size_t, std::size_t);
 __attribute__((target("arch=x86-64-v4,tune=icelake-server"))) void runStageAvx512(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
-    runStage(s, a, b0, b1);
+    runStage<true>(s, a, b0, b1);
 }
 __attribute__((target("arch=x86-64-v3,tune=skylake"))) void runStageAvx2(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) {
-    runStage(s, a, b0, b1);
+    runStage<true>(s, a, b0, b1);
 }
-void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage(s, a, b0, b1); }
+void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage<false>(s, a, b0, b1); }
 
 // The blend on AVX-512 when the joints fit one 32-entry table row: each of the 12 rows
 // lives in two registers for the whole call, and a lane's entry is a register permute by
@@ -215,7 +270,7 @@ __attribute__((target("arch=x86-64-v4"))) void blendPermute32(const FrameArgs& a
         const std::size_t o = b * kLanes;
         for (int l = 0; l < kLanes; ++l) {
             const int w = a.blendVertex[o + l];
-            a.sx[w] = xs[l], a.sy[w] = ys[l], a.sz[w] = zs[l];
+            a.s[4 * w] = xs[l], a.s[4 * w + 1] = ys[l], a.s[4 * w + 2] = zs[l];
         }
     }
 }
@@ -229,6 +284,55 @@ StageFn stageFor(SimdLevel level) {
     if (level != SimdLevel::Sse2 && simdLevelSupported(SimdLevel::Avx2) && __builtin_cpu_supports("bmi2"))
         return runStageAvx2;
     return runStageBaseline;
+}
+
+// A welded vertex's fan as chains for frameBlock: `pairs` are its triangles' other two
+// corners in the triangle's order (a triangle (w, a, b) is the pair (a, b)); the result
+// is a sequence, read as a cycle, in which every pair appears once as two consecutive
+// entries and every other two consecutive entries involve `self` (whose offset from itself
+// is zero, so their cross product adds nothing). A closed manifold fan is its ring once
+// round; open fans, fans with flipped triangles and non-manifold ones become several
+// chains, `self` between them and at the end. The sequence starts with `first` (the
+// tangent's neighbor).
+std::vector<std::int32_t> fanChains(std::int32_t self, std::int32_t first, std::vector<std::array<std::int32_t, 2>> pairs) {
+    std::vector<std::int32_t> out{first};
+    auto take = [&](std::size_t k) {
+        const std::int32_t end = pairs[k][1];
+        pairs.erase(pairs.begin() + std::ptrdiff_t(k));
+        return end;
+    };
+    auto startingAt = [&](std::int32_t a) {
+        for (std::size_t k = 0; k < pairs.size(); ++k)
+            if (pairs[k][0] == a) return k;
+        return pairs.size();
+    };
+    std::int32_t last = first;
+    if (startingAt(first) == pairs.size()) out.push_back(last = self);
+    while (!pairs.empty()) {
+        std::size_t k = startingAt(last);
+        if (k == pairs.size()) {
+            // A new chain, from a pair that no other pair leads into where there is one
+            // (an open fan's end), so that chains are as long as they can be.
+            k = 0;
+            for (std::size_t c = 0; c < pairs.size(); ++c) {
+                bool ledInto = false;
+                for (const auto& q : pairs) ledInto |= q[1] == pairs[c][0];
+                if (!ledInto) {
+                    k = c;
+                    break;
+                }
+            }
+            if (last != self) out.push_back(self);
+            out.push_back(pairs[k][0]);
+        }
+        out.push_back(last = take(k));
+    }
+    // frameBlock closes every sequence from its last entry back to its first: a sequence
+    // that came back to its first entry (a closed fan) leaves that entry out, one row fewer
+    // a vertex; any other ends on `self`, whose zero offset closes nothing.
+    if (out.size() > 1 && out.back() == out.front() && out.front() != self) out.pop_back();
+    else if (out.back() != self) out.push_back(self);
+    return out;
 }
 
 // One entry of u: a joint and its 4-vector (double while it is built).
@@ -370,20 +474,10 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         }
     }
 
-    // Triangles, padded with (0, 0, 0) to whole blocks and one more.
-    triangleCount_ = d.triangles_.size();
-    const std::size_t paddedTriangles = (triangleCount_ / kLanes + 1) * kLanes;
-    for (auto* v : {&ta_, &tb_, &tc_}) v->assign(paddedTriangles, 0);
-    for (std::size_t t = 0; t < triangleCount_; ++t) {
-        ta_[t] = static_cast<std::int32_t>(d.triangles_[t][0]);
-        tb_[t] = static_cast<std::int32_t>(d.triangles_[t][1]);
-        tc_[t] = static_cast<std::int32_t>(d.triangles_[t][2]);
-    }
-
     // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
     // the rest pose gives the rest mesh back to float rounding of the rest positions, not
     // of ten smoothing passes; its frames and each vertex's delta and normal in them.
-    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(3 * smoothedSize_);
+    std::vector<float> identity(12 * std::size_t(jointCount_), 0.0f), smoothedRest(4 * smoothedSize_);
     for (int e : {0, 4, 8}) std::fill_n(identity.begin() + e * std::size_t(jointCount_), jointCount_, 1.0f);
     FrameArgs blend{};
     blend.blendRow = blendRow_.data();
@@ -392,21 +486,34 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     blend.ux = ux_.data(), blend.uy = uy_.data(), blend.uz = uz_.data(), blend.uw = uw_.data();
     blend.table = identity.data();
     blend.joints = jointCount_;
-    blend.sx = smoothedRest.data(), blend.sy = blend.sx + smoothedSize_, blend.sz = blend.sy + smoothedSize_;
+    blend.s = smoothedRest.data();
     runStageBaseline(Stage::Blend, blend, 0, weldedBlocks);
     std::vector<float> p(4 * wn, 0.0f);
-    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.sx[w], p[4 * w + 1] = blend.sy[w], p[4 * w + 2] = blend.sz[w];
+    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.s[4 * w], p[4 * w + 1] = blend.s[4 * w + 1], p[4 * w + 2] = blend.s[4 * w + 2];
     restFrames_.resize(wn);
     for (std::size_t w = 0; w < wn; ++w) restFrames_[w] = d.frameAt(p, static_cast<std::uint32_t>(w));
     std::vector<Vec3> restNormals;
     vertexNormals(mesh.positions, mesh.triangles, restNormals);
 
-    // Vertices in slots: within each window of kSortWindow, sorted by fan size, so that a
-    // block's fan rows pad little (Model1: 7.7 rows a block in mesh order for a mean fan of
-    // 6.0) while the gathers stay near each other (the window keeps the mesh's locality).
-    // Per slot: its vertex, welded vertex, first neighbor, fan, delta, normal.
+    // Each welded vertex's fan as chains of its neighbors (fanChains).
+    std::vector<std::vector<std::int32_t>> chains(wn);
+    for (std::size_t w = 0; w < wn; ++w) {
+        std::vector<std::array<std::int32_t, 2>> pairs;
+        for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k) {
+            const auto& t = d.triangles_[d.fanTriangles_[k]];
+            const int c = t[0] == w ? 0 : t[1] == w ? 1 : 2;
+            pairs.push_back({std::int32_t(t[(c + 1) % 3]), std::int32_t(t[(c + 2) % 3])});
+        }
+        const auto self = static_cast<std::int32_t>(w);
+        chains[w] = fanChains(self, d.offsets_[w + 1] > d.offsets_[w] ? std::int32_t(d.neighbors_[d.offsets_[w]]) : self,
+                              std::move(pairs));
+    }
+
+    // Vertices in slots: within each window of kSortWindow, sorted by chain length, so that
+    // a block's ring rows pad little while the gathers stay near each other (the window
+    // keeps the mesh's locality). Per slot: its vertex, welded vertex, chains, delta, normal.
     constexpr std::size_t kSortWindow = 64 * kLanes;
-    auto fanSize = [&](std::size_t v) { return d.fanOffsets_[d.welded_[v] + 1] - d.fanOffsets_[d.welded_[v]]; };
+    auto fanSize = [&](std::size_t v) { return static_cast<std::uint32_t>(chains[d.welded_[v]].size()); };
     const std::size_t vertexBlocks = blocksOf(n), paddedVertices = vertexBlocks * kLanes;
     slotVertex_.assign(paddedVertices, 0);
     for (std::size_t v = 0; v < n; ++v) slotVertex_[v] = static_cast<std::int32_t>(v);
@@ -414,32 +521,33 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         std::stable_sort(slotVertex_.begin() + s0, slotVertex_.begin() + std::min(n, s0 + kSortWindow),
                          [&](std::int32_t u, std::int32_t v) { return fanSize(u) > fanSize(v); });
     vertexWelded_.assign(paddedVertices, 0);
-    firstNeighbor_.assign(paddedVertices, 0);
     for (auto* v : {&dx_, &dy_, &dz_, &nx_, &ny_, &nz_}) v->assign(paddedVertices, 0.0f);
     for (std::size_t s = 0; s < n; ++s) {
         const std::size_t v = std::size_t(slotVertex_[s]);
         const std::uint32_t w = d.welded_[v];
         vertexWelded_[s] = static_cast<std::int32_t>(w);
-        firstNeighbor_[s] = static_cast<std::int32_t>(d.offsets_[w + 1] > d.offsets_[w] ? d.neighbors_[d.offsets_[w]] : w);
         const DeltaMush::Frame& f = restFrames_[w];
         const Vec3 delta = mesh.positions[v] - Vec3(p[4 * w], p[4 * w + 1], p[4 * w + 2]);
         dx_[s] = f.tangent.dot(delta), dy_[s] = f.bitangent.dot(delta), dz_[s] = f.normal.dot(delta);
         const Vec3& rn = restNormals[v];
         nx_[s] = f.tangent.dot(rn), ny_[s] = f.bitangent.dot(rn), nz_[s] = f.normal.dot(rn);
     }
-    fanRow_.assign(1, 0);
+    // Padding rows repeat the lane's last entry (the same offset twice adds nothing and
+    // leaves the closing pair as it was); padding lanes are welded vertex 0's slot 0
+    // (vertexWelded_ 0, ring 0).
+    ringRow_.assign(1, 0);
     for (std::size_t b = 0; b < vertexBlocks; ++b) {
-        std::uint32_t widest = 0;
+        std::uint32_t widest = 1;
         for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s)
             widest = std::max(widest, fanSize(std::size_t(slotVertex_[s])));
-        const std::size_t first = fanRow_.back();
-        fanRow_.push_back(static_cast<std::uint32_t>(first + widest));
-        fan_.resize((first + widest) * kLanes, static_cast<std::int32_t>(triangleCount_));  // a zero normal
+        const std::size_t first = ringRow_.back();
+        ringRow_.push_back(static_cast<std::uint32_t>(first + widest));
+        ring_.resize((first + widest) * kLanes, 0);
         for (std::size_t s = b * kLanes; s < std::min(n, (b + 1) * kLanes); ++s) {
             const std::uint32_t w = d.welded_[std::size_t(slotVertex_[s])];
-            for (std::uint32_t k = d.fanOffsets_[w]; k < d.fanOffsets_[w + 1]; ++k)
-                fan_[(first + k - d.fanOffsets_[w]) * kLanes + (s - b * kLanes)] =
-                    static_cast<std::int32_t>(d.fanTriangles_[k]);
+            const auto& chain = chains[w];
+            for (std::size_t r = 0; r < widest; ++r)
+                ring_[(first + r) * kLanes + (s - b * kLanes)] = chain[std::min(r, chain.size() - 1)];
         }
     }
 }
@@ -462,10 +570,9 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     if (n == 0) return;
     // Reused: no allocation per frame once warm. (Named through references: a lambda
     // running on a worker would otherwise see that thread's own thread_local copies.)
-    thread_local std::vector<float> tableBuffer, smoothedBuffer, faceBuffer, deltaBuffer;
+    thread_local std::vector<float> tableBuffer, smoothedBuffer, deltaBuffer;
     std::vector<float>& table = tableBuffer;
     std::vector<float>& smoothed = smoothedBuffer;
-    std::vector<float>& faces = faceBuffer;
     const int J = jointCount_;
     table.resize(12 * std::size_t(J));
     for (int j = 0; j < J; ++j) {
@@ -475,9 +582,8 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
             for (int r = 0; r < 3; ++r) table[(3 * c + r) * std::size_t(J) + j] = l(r, c);
         for (int r = 0; r < 3; ++r) table[(9 + r) * std::size_t(J) + j] = t(r);
     }
-    const std::size_t weldedPadded = smoothedSize_, trianglesPadded = ta_.size();
-    smoothed.resize(3 * weldedPadded);
-    faces.resize(3 * trianglesPadded);
+    const std::size_t weldedPadded = smoothedSize_;
+    smoothed.resize(4 * weldedPadded);
 
     FrameArgs a{};
     a.blendRow = blendRow_.data();
@@ -486,12 +592,10 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     a.ux = ux_.data(), a.uy = uy_.data(), a.uz = uz_.data(), a.uw = uw_.data();
     a.table = table.data();
     a.joints = J;
-    a.sx = smoothed.data(), a.sy = a.sx + weldedPadded, a.sz = a.sy + weldedPadded;
-    a.ta = ta_.data(), a.tb = tb_.data(), a.tc = tc_.data();
-    a.fx = faces.data(), a.fy = a.fx + trianglesPadded, a.fz = a.fy + trianglesPadded;
-    a.vertexWelded = vertexWelded_.data(), a.firstNeighbor = firstNeighbor_.data();
+    a.s = smoothed.data();
+    a.vertexWelded = vertexWelded_.data();
     a.slotVertex = slotVertex_.data();
-    a.fanRow = fanRow_.data(), a.fan = fan_.data();
+    a.ringRow = ringRow_.data(), a.ring = ring_.data();
     a.dx = dx_.data(), a.dy = dy_.data(), a.dz = dz_.data();
     a.mx = nx_.data(), a.my = ny_.data(), a.mz = nz_.data();
     a.vertexCount = n;
@@ -526,7 +630,6 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     } else {
         parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
     }
-    parallelBlocks(options, trianglesPadded / kLanes, [&](std::size_t b0, std::size_t b1) { run(Stage::Faces, a, b0, b1); });
     parallelBlocks(options, blocksOf(n), [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); });
 }
 

@@ -10,9 +10,10 @@
 // start from the same identity. Precomputing u_ij once per character (N smoothing passes
 // of each joint's weighted rest positions) turns the N passes over the mesh each frame into
 // one blend of 3x4 matrices with a position per influence, which costs what LBS costs per
-// influence. Then, per frame: one cross product per triangle (the smoothed surface's face
-// normals), each vertex's frame from its fan's sum and its first neighbor, exactly as
-// DeltaMush::apply builds it, and the deltas added back.
+// influence. Then, per frame: each vertex's frame as DeltaMush::apply builds it (the sum
+// of its fan's unnormalized face normals, the tangent towards its first neighbor), with the
+// fan's sum taken straight from the smoothed positions of its ring of neighbors, each
+// gathered once (no face pass), and the deltas added back.
 //
 // What changes against DeltaMush::apply (the reference, which smooths the LBS result pass
 // by pass): the order of float sums, and the pruning of u's tiny entries. An entry that
@@ -58,7 +59,7 @@ public:
 private:
     std::shared_ptr<const DeltaMush> mush_;
     int jointCount_ = 0;
-    std::size_t weldedCount_ = 0, triangleCount_ = 0;
+    std::size_t weldedCount_ = 0;
     // The blend, welded vertices in blocks of 16 lanes (blendVertex_: lane -> welded vertex,
     // in order of entry count): block b's entries are rows [blendRow_[b], blendRow_[b + 1]),
     // lane l of row r at r * 16 + l; padding has weight 0.
@@ -67,15 +68,14 @@ private:
     std::size_t smoothedSize_ = 0;  // entries of each smoothed coordinate array (welded vertices, a spare, padding)
     std::vector<std::int32_t> blendJoint_;
     std::vector<float> ux_, uy_, uz_, uw_;
-    // Triangles in welded vertices, padded to whole blocks (and one block more) with
-    // (0, 0, 0), whose normal is zero: the fans' padding points at the first of them.
-    std::vector<std::int32_t> ta_, tb_, tc_;
     // Per vertex, in blocks of 16 as well, in slots (slotVertex_: slot -> vertex, sorted
-    // by fan size within windows of 1024): its welded vertex, that one's first neighbor
-    // (itself when it has none), its fan (rows as in the blend), delta and rest normal.
-    std::vector<std::int32_t> slotVertex_, vertexWelded_, firstNeighbor_;
-    std::vector<std::uint32_t> fanRow_;
-    std::vector<std::int32_t> fan_;
+    // by chain length within windows of 1024): its welded vertex, that one's fan as chains
+    // of welded neighbors starting at its first neighbor, read as a cycle (rows as in the
+    // blend; the normal is the sum of consecutive entries' offsets' cross products), delta
+    // and rest normal.
+    std::vector<std::int32_t> slotVertex_, vertexWelded_;
+    std::vector<std::uint32_t> ringRow_;
+    std::vector<std::int32_t> ring_;
     std::vector<float> dx_, dy_, dz_, nx_, ny_, nz_;
     std::vector<DeltaMush::Frame> restFrames_;  // per welded vertex, of the smoothed rest mesh as the blend gives it
 };
