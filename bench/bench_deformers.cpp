@@ -155,6 +155,29 @@ void Psd8(benchmark::State& state, Rig which) {
     state.counters["corrected"] = static_cast<double>(psd->corrections(lbs).vertices.size());
 }
 
+// Psd8's corrected rest mesh alone (the RBF weights and the corrected blocks), without the
+// skinning, to tell the two apart (args: dense 0/1, which pose: 0 Psd8's, 1 the rest pose).
+void Psd8Rest(benchmark::State& state, Rig which) {
+    const CharacterPtr c = rig(which);
+    const auto psd = eightExamples(which, state.range(0) != 0);
+    const SkinningMethod& lbs = *findSkinningMethod("lbs");
+    Pose pose = Pose::rest(c->skeleton);
+    for (int j = 1; j < c->skeleton.size(); ++j) setJointEuler(c->skeleton, pose, j, Vec3(0.2f, 0.05f, 0.1f));
+    PackedCorrectedRest rest;
+    psd->correctedRestPacked(lbs, pose, rest);
+    for (auto _ : state) {
+        psd->correctedRestPacked(lbs, pose, rest);
+        benchmark::DoNotOptimize(rest.positions.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c->mesh.positions.size()));
+    const auto& corr = psd->corrections(lbs);
+    const double entries = double(corr.quantizedExample.size() + corr.floatExample.size());
+    state.counters["blocks"] = double(corr.blocks.size());
+    state.counters["entries_per_block"] = entries / double(std::max<std::size_t>(1, corr.blocks.size()));
+    state.counters["in_16_bits"] = double(corr.quantizedExample.size()) / std::max(1.0, entries);
+}
+
 }  // namespace
 
 // Every method of the table on both rigs, positions and normals, one thread (and two on
@@ -169,6 +192,12 @@ const bool kRegistered = [] {
         }
     for (Rig which : {kModel1, kTube1M})
         benchmark::RegisterBenchmark(("Psd8/lbs/" + std::string(kRigNames[which])).c_str(), Psd8, which)
+            ->ArgNames({"dense"})
+            ->Arg(0)
+            ->Arg(1)
+            ->Unit(benchmark::kMicrosecond);
+    for (Rig which : {kModel1, kTube1M})
+        benchmark::RegisterBenchmark(("Psd8Rest/lbs/" + std::string(kRigNames[which])).c_str(), Psd8Rest, which)
             ->ArgNames({"dense"})
             ->Arg(0)
             ->Arg(1)

@@ -39,27 +39,59 @@ std::string where(const PsdExample& e) { return e.line > 0 ? "line " + std::to_s
 // PackedSkin's layout: blocks of 16 vertices, a row of x's, one of y's, one of z's.
 constexpr std::size_t kPackedLanes = PackedSkin::kBlockVertices;
 constexpr std::size_t kPackedBlockFloats = 3 * kPackedLanes;
+constexpr float kQuantizedMax = 32767;
 
-// sum += w * delta over a block's 48 floats: contiguous, so the compiler vectorizes it.
-void accumulate(float* __restrict sum, float w, const float* __restrict delta) {
-    for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * delta[c];
+// The mesh vertex in lane `lane` of packed block `block`: the one place that knows how the
+// packed layout orders vertices (today slot = vertex; a layout that regroups vertices
+// changes only this).
+std::size_t vertexOfLane(std::size_t block, std::size_t lane) { return block * kPackedLanes + lane; }
+
+// The corrections' arrays as plain pointers, for the kernel below.
+struct BlockEntries {
+    const std::uint32_t *quantizedBegin, *floatBegin;
+    const std::uint32_t* quantizedExample;
+    const float* quantizedScale;
+    const std::int16_t* quantizedDeltas;
+    const std::uint32_t* floatExample;
+    const float* floatDeltas;
+    explicit BlockEntries(const PoseSpaceDeformer::Corrections& c)
+        : quantizedBegin(c.quantizedBegin.data()), floatBegin(c.floatBegin.data()),
+          quantizedExample(c.quantizedExample.data()), quantizedScale(c.quantizedScale.data()),
+          quantizedDeltas(c.quantizedDeltas.data()), floatExample(c.floatExample.data()), floatDeltas(c.floatDeltas.data()) {}
+};
+
+// sum (a block's 48 floats) += each of block i's entries times its example's weight. An
+// example whose weight is exactly zero adds exactly nothing, so it is skipped. 48
+// contiguous values and one broadcast factor per entry: the compiler vectorizes each into
+// loads, (for 16 bits) a widening conversion, and FMAs.
+inline void addBlockEntries(const BlockEntries& e, std::size_t i, const float* weights, float* __restrict sum) {
+    for (std::uint32_t r = e.quantizedBegin[i]; r < e.quantizedBegin[i + 1]; ++r) {
+        const float w = weights[e.quantizedExample[r]];
+        if (w == 0.0f) continue;
+        const float s = w * e.quantizedScale[r];
+        const std::int16_t* __restrict q = e.quantizedDeltas + kPackedBlockFloats * std::size_t(r);
+        for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += s * float(q[c]);
+    }
+    for (std::uint32_t r = e.floatBegin[i]; r < e.floatBegin[i + 1]; ++r) {
+        const float w = weights[e.floatExample[r]];
+        if (w == 0.0f) continue;
+        const float* __restrict d = e.floatDeltas + kPackedBlockFloats * std::size_t(r);
+        for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * d[c];
+    }
 }
 
-// out block = rest block + sum of its entries' weighted deltas, for each corrected block.
-// Compiled for AVX-512, AVX2 and the baseline, picked once per call by the CPU (a block's
-// 48 floats are 3 AVX-512 registers: a frame is a few FMAs per corrected vertex).
+// out block = rest block + its entries' weighted deltas, for each corrected block: one
+// streaming pass that reads the rest and the deltas and writes each block once. Compiled
+// for AVX-512, AVX2 and the baseline, picked once per call by the CPU (a block's 48 floats
+// are 3 AVX-512 registers).
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void addBlockCorrections(
-    std::size_t count, const std::uint32_t* blocks, const std::uint32_t* entries, const std::uint32_t* example,
-    const float* deltas, const float* weights, const float* rest, float* out) {
+    std::size_t count, const std::uint32_t* blocks, const BlockEntries& entries, const float* weights, const float* rest,
+    float* out) {
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t o = std::size_t(blocks[i]) * kPackedBlockFloats;
         float sum[kPackedBlockFloats];
         for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] = rest[o + c];
-        for (std::uint32_t r = entries[i]; r < entries[i + 1]; ++r) {
-            const float w = weights[example[r]];
-            const float* d = deltas + kPackedBlockFloats * std::size_t(r);
-            for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * d[c];
-        }
+        addBlockEntries(entries, i, weights, sum);
         for (std::size_t c = 0; c < kPackedBlockFloats; ++c) out[o + c] = sum[c];
     }
 }
@@ -141,16 +173,19 @@ void PoseSpaceDeformer::exampleWeights(const Pose& pose, std::vector<double>& ou
 void PoseSpaceDeformer::correctedRest(const SkinningMethod& method, const Pose& pose, std::vector<Vec3>& out) const {
     const Corrections& corr = corrections(method);
     thread_local std::vector<double> weights;
+    thread_local std::vector<float> w;
     exampleWeights(pose, weights);
+    w.assign(weights.begin(), weights.end());
     out = character_->mesh.positions;
     const std::size_t n = out.size();
+    const BlockEntries entries(corr);
     for (std::size_t i = 0; i < corr.blocks.size(); ++i) {
         float sum[kPackedBlockFloats] = {};
-        for (std::uint32_t r = corr.blockEntries[i]; r < corr.blockEntries[i + 1]; ++r)
-            accumulate(sum, float(weights[corr.entryExample[r]]), corr.entryDeltas.data() + kPackedBlockFloats * std::size_t(r));
-        const std::size_t v0 = std::size_t(corr.blocks[i]) * kPackedLanes;
-        for (std::size_t l = 0; l < kPackedLanes && v0 + l < n; ++l)
-            out[v0 + l] += Vec3(sum[l], sum[kPackedLanes + l], sum[2 * kPackedLanes + l]);
+        addBlockEntries(entries, i, w.data(), sum);
+        for (std::size_t l = 0; l < kPackedLanes; ++l) {
+            const std::size_t v = vertexOfLane(corr.blocks[i], l);
+            if (v < n) out[v] += Vec3(sum[l], sum[kPackedLanes + l], sum[2 * kPackedLanes + l]);
+        }
     }
 }
 
@@ -166,8 +201,8 @@ void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const 
     thread_local std::vector<float> w;
     exampleWeights(pose, weights);
     w.assign(weights.begin(), weights.end());
-    addBlockCorrections(corr.blocks.size(), corr.blocks.data(), corr.blockEntries.data(), corr.entryExample.data(),
-                        corr.entryDeltas.data(), w.data(), rest.data(), out.positions.data());
+    addBlockCorrections(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(),
+                        out.positions.data());
 }
 
 const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const SkinningMethod& method) const {
@@ -217,24 +252,49 @@ const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const Skinn
         for (std::size_t e = 0; e < k; ++e) moves = moves || dense[v * k + e].norm() > keep;
         if (moves) result->vertices.push_back(static_cast<std::uint32_t>(v));
     }
-    // By blocks of the packed layout, each example only where it moves a vertex.
-    for (std::size_t b = 0; b * kPackedLanes < n; ++b) {
-        const std::size_t v0 = b * kPackedLanes, v1 = std::min(n, v0 + kPackedLanes);
+    // By blocks of the packed layout, each example only where it moves a vertex, in 16 bits
+    // where that keeps every vertex within `keep`, else in floats.
+    result->rounding = keep;
+    const std::size_t blockCount = std::size_t(packedSkin(c)->blockCount());
+    float delta[kPackedBlockFloats];
+    std::int16_t quantized[kPackedBlockFloats];
+    for (std::size_t b = 0; b < blockCount; ++b) {
+        bool any = false;
         for (std::size_t e = 0; e < k; ++e) {
             bool moves = false;
-            for (std::size_t v = v0; v < v1; ++v) moves = moves || dense[v * k + e].norm() > keep;
-            if (!moves) continue;
-            if (result->blocks.empty() || result->blocks.back() != b) {
-                result->blocks.push_back(static_cast<std::uint32_t>(b));
-                result->blockEntries.push_back(result->blockEntries.back());
+            for (std::size_t l = 0; l < kPackedLanes; ++l) {
+                const std::size_t v = vertexOfLane(b, l);
+                const Vec3 d = v < n ? dense[v * k + e] : Vec3::Zero();
+                moves = moves || d.norm() > keep;
+                for (int row = 0; row < 3; ++row) delta[row * kPackedLanes + l] = d[row];
             }
-            ++result->blockEntries.back();
-            result->entryExample.push_back(static_cast<std::uint32_t>(e));
-            const std::size_t at = result->entryDeltas.size();
-            result->entryDeltas.resize(at + kPackedBlockFloats, 0.0f);
-            for (std::size_t v = v0; v < v1; ++v)
-                for (int c = 0; c < 3; ++c) result->entryDeltas[at + c * kPackedLanes + (v - v0)] = dense[v * k + e][c];
+            if (!moves) continue;
+            any = true;
+            float largest = 0;
+            for (float x : delta) largest = std::max(largest, std::abs(x));
+            const float scale = largest / kQuantizedMax;
+            for (std::size_t j = 0; j < kPackedBlockFloats; ++j)
+                quantized[j] = static_cast<std::int16_t>(std::clamp(std::lround(delta[j] / scale), -32767L, 32767L));
+            float worst = 0;  // the largest error of a vertex's correction in 16 bits
+            for (std::size_t l = 0; l < kPackedLanes; ++l) {
+                Vec3 error;
+                for (int row = 0; row < 3; ++row)
+                    error[row] = delta[row * kPackedLanes + l] - scale * float(quantized[row * kPackedLanes + l]);
+                worst = std::max(worst, error.norm());
+            }
+            if (worst <= keep) {
+                result->quantizedExample.push_back(static_cast<std::uint32_t>(e));
+                result->quantizedScale.push_back(scale);
+                result->quantizedDeltas.insert(result->quantizedDeltas.end(), quantized, quantized + kPackedBlockFloats);
+            } else {
+                result->floatExample.push_back(static_cast<std::uint32_t>(e));
+                result->floatDeltas.insert(result->floatDeltas.end(), delta, delta + kPackedBlockFloats);
+            }
         }
+        if (!any) continue;
+        result->blocks.push_back(static_cast<std::uint32_t>(b));
+        result->quantizedBegin.push_back(static_cast<std::uint32_t>(result->quantizedExample.size()));
+        result->floatBegin.push_back(static_cast<std::uint32_t>(result->floatExample.size()));
     }
     result->unreachable = static_cast<int>(std::count(singular.begin(), singular.end(), 1));
     slot = std::move(result);

@@ -21,7 +21,9 @@
 // blocks of the PackedSkin layout, each with only the examples that move it, and a frame
 // rewrites only those blocks of a buffer that keeps the rest everywhere else, so a frame
 // costs the RBF weights and a few FMAs per corrected vertex and example, not a pass over
-// the mesh.
+// the mesh. Deltas are stored as 16-bit integers with a scale per block row where that
+// keeps them within rounding (Corrections), and examples whose weight is exactly zero this
+// frame are skipped.
 #pragma once
 
 #include <cstdint>
@@ -74,14 +76,27 @@ public:
     struct Corrections {
         std::vector<std::uint32_t> vertices;
         int unreachable = 0;       // vertices whose transform is singular somewhere (corrected in the least-squares sense)
-        // The same by blocks of the PackedSkin layout (16 vertices; x row, y row, z row):
-        // block blocks[i] has entries [blockEntries[i], blockEntries[i + 1]), entry r being
-        // example entryExample[r]'s 48 floats at entryDeltas[48 r]. An example whose
-        // corrections of a block are all within rounding (the `vertices` threshold) has no
-        // entry there: a local sculpt costs only the blocks it touches.
-        std::vector<std::uint32_t> blocks, blockEntries{0};
-        std::vector<std::uint32_t> entryExample;
-        std::vector<float> entryDeltas;
+        // The same by blocks of the PackedSkin layout (16 vertices; x row, y row, z row), each
+        // block with only the examples that move it: an example whose corrections of a block
+        // are all within rounding (the `vertices` threshold, `rounding` below) has no entry
+        // there, so a local sculpt costs only the blocks it touches. Block blocks[i] has the
+        // 16-bit entries [quantizedBegin[i], quantizedBegin[i + 1]) and the float ones
+        // [floatBegin[i], floatBegin[i + 1]).
+        //
+        // A 16-bit entry r is example quantizedExample[r]'s 48 deltas as integers, delta j
+        // being quantizedScale[r] * quantizedDeltas[48 r + j]: half the bytes of floats,
+        // which is what a frame on a big mesh is bound by. The scale is the entry's largest
+        // |delta| / 32767, so each coordinate is off by at most scale / 2; an entry is kept in 16 bits only where every vertex's correction is
+        // then off by at most `rounding` (what the deformer already drops as rounding), and
+        // in floats (floatExample, 48 floats at floatDeltas[48 r]) where its range is too
+        // large for that.
+        float rounding = 0;
+        std::vector<std::uint32_t> blocks, quantizedBegin{0}, floatBegin{0};
+        std::vector<std::uint32_t> quantizedExample;
+        std::vector<float> quantizedScale;
+        std::vector<std::int16_t> quantizedDeltas;
+        std::vector<std::uint32_t> floatExample;
+        std::vector<float> floatDeltas;
     };
     const Corrections& corrections(const SkinningMethod& method) const;
 
