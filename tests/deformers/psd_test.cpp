@@ -262,3 +262,37 @@ TEST(PoseSpaceDeformer, LoadsAPsdFile) {
     expectInputError([&] { loadPoseSpaceDeformer((dir / "small.psd").string(), c); }, 1, "has 5 vertices");
     std::filesystem::remove_all(dir);
 }
+
+// 16-bit corrections: a local sculpt's blocks are stored mostly in 16 bits, a block whose range is
+// too large for them (a sculpt that moves the whole arm by a fifth of its length) in
+// floats, and either way every example is reproduced within 2e-6 of the diagonal, 50 times
+// inside the 1e-4 of the test above: the quantization adds at most the deformer's rounding
+// threshold, 1e-6 of the diagonal, per vertex in rest space (16 bits for the far sculpt's
+// blocks would add up to 5e-6).
+TEST(PoseSpaceDeformer, SixteenBitCorrectionsStayWithinRounding) {
+    const CharacterPtr c = arm();
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    auto moved = examples(*c);
+    for (PsdExample& e : moved)
+        for (Vec3& p : e.target) p += Vec3(0, 0.2f * float(diagonal), 0);
+    const PoseSpaceDeformer local(c, examples(*c)), far(c, moved);
+    const auto& l = local.corrections(method("lbs"));
+    const auto& f = far.corrections(method("lbs"));
+    EXPECT_GT(l.quantizedExample.size(), 4 * l.floatExample.size());
+    EXPECT_GT(f.floatExample.size(), 0u);
+    EXPECT_NEAR(l.rounding, 1e-6 * diagonal, 1e-3 * l.rounding);
+    for (const PoseSpaceDeformer* d : {&local, &far})
+        for (const char* id : kMethods) {
+            const SkinningMethod& m = method(id);
+            for (const PsdExample& e : d->examples()) {
+                AffineList world, t;
+                forwardKinematics(c->skeleton, e.pose, world);
+                skinningTransforms(world, c->inverseBinds, t);
+                PackedCorrectedRest packed;
+                d->correctedRestPacked(m, e.pose, packed);
+                std::vector<Vec3> out(c->mesh.positions.size());
+                m.skin({*c, t, {}, packed.positions}, {out, {}}, {});
+                EXPECT_LE(maxDistance(out, e.target), 2e-6 * diagonal) << id << " example " << e.line;
+            }
+        }
+}
