@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <immintrin.h>
 
 #include "core/error.hpp"
 #include "core/io/obj/obj_reader.hpp"
@@ -94,6 +95,46 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
         addBlockEntries(entries, i, weights, sum);
         for (std::size_t c = 0; c < kPackedBlockFloats; ++c) out[o + c] = sum[c];
     }
+}
+
+// The same pass in AVX-512 with streaming stores: a corrected block goes to memory without
+// first being read into the cache (the read a plain store makes), a third of this pass's
+// traffic on a big mesh. `out` must be 64-byte aligned (CacheLineAllocator). The same
+// arithmetic as addBlockEntries, in the same order.
+// 16 16-bit integers as 16 floats.
+__attribute__((target("avx512f,avx512bw"))) inline __m512 widen16(const std::int16_t* q) {
+    return _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(q))));
+}
+
+__attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(std::size_t count, const std::uint32_t* blocks,
+                                                                             const BlockEntries& e, const float* weights,
+                                                                             const float* rest, float* out) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t o = std::size_t(blocks[i]) * kPackedBlockFloats;
+        __m512 x = _mm512_loadu_ps(rest + o), y = _mm512_loadu_ps(rest + o + 16), z = _mm512_loadu_ps(rest + o + 32);
+        for (std::uint32_t r = e.quantizedBegin[i]; r < e.quantizedBegin[i + 1]; ++r) {
+            const float w = weights[e.quantizedExample[r]];
+            if (w == 0.0f) continue;
+            const __m512 s = _mm512_set1_ps(w * e.quantizedScale[r]);
+            const std::int16_t* q = e.quantizedDeltas + kPackedBlockFloats * std::size_t(r);
+            x = _mm512_fmadd_ps(s, widen16(q), x);
+            y = _mm512_fmadd_ps(s, widen16(q + 16), y);
+            z = _mm512_fmadd_ps(s, widen16(q + 32), z);
+        }
+        for (std::uint32_t r = e.floatBegin[i]; r < e.floatBegin[i + 1]; ++r) {
+            const float w = weights[e.floatExample[r]];
+            if (w == 0.0f) continue;
+            const __m512 s = _mm512_set1_ps(w);
+            const float* d = e.floatDeltas + kPackedBlockFloats * std::size_t(r);
+            x = _mm512_fmadd_ps(s, _mm512_loadu_ps(d), x);
+            y = _mm512_fmadd_ps(s, _mm512_loadu_ps(d + 16), y);
+            z = _mm512_fmadd_ps(s, _mm512_loadu_ps(d + 32), z);
+        }
+        _mm512_stream_ps(out + o, x);
+        _mm512_stream_ps(out + o + 16, y);
+        _mm512_stream_ps(out + o + 32, z);
+    }
+    _mm_sfence();  // the streamed lines are visible before the skinning reads them
 }
 
 std::atomic<std::uint64_t> nextSerial{1};
@@ -193,7 +234,7 @@ void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const 
     const Corrections& corr = corrections(method);
     const std::vector<float>& rest = packedSkin(*character_)->positions();
     if (out.filledFor != serial_ || out.method != &method || out.positions.size() != rest.size()) {
-        out.positions = rest;  // once: the blocks no example moves stay the rest
+        out.positions.assign(rest.begin(), rest.end());  // once: the blocks no example moves stay the rest
         out.filledFor = serial_;
         out.method = &method;
     }
@@ -201,8 +242,12 @@ void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const 
     thread_local std::vector<float> w;
     exampleWeights(pose, weights);
     w.assign(weights.begin(), weights.end());
-    addBlockCorrections(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(),
-                        out.positions.data());
+    static const bool streaming = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+    float* to = out.positions.data();
+    if (streaming && reinterpret_cast<std::uintptr_t>(to) % 64 == 0)
+        addBlockCorrectionsStreaming(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
+    else
+        addBlockCorrections(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
 }
 
 const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const SkinningMethod& method) const {
