@@ -296,3 +296,36 @@ TEST(PoseSpaceDeformer, SixteenBitCorrectionsStayWithinRounding) {
             }
         }
 }
+
+// A corrected rest mesh of 4 MiB or more is written with streaming stores (AVX-512 CPUs),
+// a smaller one with ordinary ones: the big path gives what the Vec3 path gives too.
+TEST(PoseSpaceDeformer, BigMeshesGetTheSameCorrectionsThroughStreamingStores) {
+    TubeRigSpec spec;
+    spec.rings = 700;
+    spec.sides = 512;  // 358,400 vertices: 4.3 MB of packed rest positions
+    const CharacterPtr c = makeTubeRig(spec);
+    ASSERT_GE(c->mesh.positions.size() * sizeof(Vec3), std::size_t{4} << 20);
+    std::vector<PsdExample> two = examples(*c);
+    two.resize(2);
+    const PoseSpaceDeformer psd(c, two);
+    const SkinningMethod& lbs = method("lbs");
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    PackedCorrectedRest packed;
+    for (const Pose& pose : {elbow(*c, Vec3(0.3f, 0.2f, 0.5f)), two[0].pose}) {  // the example's last: checked below
+        AffineList world, t;
+        forwardKinematics(c->skeleton, pose, world);
+        skinningTransforms(world, c->inverseBinds, t);
+        std::vector<Vec3> rest, viaVec3(c->mesh.positions.size()), viaPacked(viaVec3.size());
+        psd.correctedRest(lbs, pose, rest);
+        lbs.skin({*c, t, rest}, {viaVec3, {}}, {});
+        psd.correctedRestPacked(lbs, pose, packed);
+        lbs.skin({*c, t, {}, packed.positions}, {viaPacked, {}}, {});
+        EXPECT_LE(maxDistance(viaPacked, viaVec3), 1e-6 * diagonal);
+    }
+    std::vector<Vec3> out(c->mesh.positions.size());  // packed holds the example pose's corrections
+    AffineList world, t;
+    forwardKinematics(c->skeleton, two[0].pose, world);
+    skinningTransforms(world, c->inverseBinds, t);
+    lbs.skin({*c, t, {}, packed.positions}, {out, {}}, {});
+    EXPECT_GT(maxDistance(out, skinned(*c, lbs, two[0].pose)), 1e-3 * diagonal) << "the sculpt must show";
+}

@@ -41,6 +41,8 @@ std::string where(const PsdExample& e) { return e.line > 0 ? "line " + std::to_s
 constexpr std::size_t kPackedLanes = PackedSkin::kBlockVertices;
 constexpr std::size_t kPackedBlockFloats = 3 * kPackedLanes;
 constexpr float kQuantizedMax = 32767;
+// Corrected rest meshes this big (~350,000 vertices) are written with streaming stores.
+constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
 
 // The mesh vertex in lane `lane` of packed block `block`: the one place that knows how the
 // packed layout orders vertices (its slots, which may not be mesh order: PackedSkin groups
@@ -250,7 +252,12 @@ void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const 
     w.assign(weights.begin(), weights.end());
     static const bool streaming = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
     float* to = out.positions.data();
-    if (streaming && reinterpret_cast<std::uintptr_t>(to) % 64 == 0)
+    // Streaming stores leave the corrected blocks in memory, not in the caches: right for a
+    // buffer too big to be there when the skinning reads it, wrong for a small one, which
+    // the skinning would then read back from memory (Model1: LBS on the corrected mesh took
+    // 46 us instead of 30).
+    const bool big = out.positions.size() * sizeof(float) >= kStreamingBytes;
+    if (streaming && big && reinterpret_cast<std::uintptr_t>(to) % 64 == 0)
         addBlockCorrectionsStreaming(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
     else
         addBlockCorrections(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
