@@ -10,19 +10,18 @@
 // Within a block everything is structure-of-arrays: a row of 16 x's, then y's, z's; one
 // row of 16 joint indices and one of 16 weights per influence. A block has as many
 // influence rows as its widest vertex; narrower vertices are padded with weight 0, so no
-// kernel branches per vertex. The price: on the course models a block's widest vertex has
-// about twice the mean count (Model1: 5.64 influences on average, 11.3 rows a block).
-// Grouping vertices by influence count would halve that work but scatter the output; see
-// docs/performance.md. Each vertex's influences are sorted heaviest first: DQS flips signs
-// against the first one.
+// kernel branches per vertex. The price: in mesh order a course model's block has about
+// twice the mean count (Model1: 5.64 influences on average, 11.3 rows a block); slots by
+// joint set pad much less, since vertices with one joint set have one count. Each vertex's
+// influences are sorted heaviest first: DQS and CoR flip signs against the first one.
 //
 // For LBS a block may also carry a dense joint palette: the distinct joints its 16 vertices
 // use, and per palette joint one row of 16 lane weights (0 where a vertex does not use it).
 // LBS then blends one broadcast matrix per palette joint instead of fetching one matrix per
 // lane and influence row: no permute, no gather, whatever the skeleton's size, and no
 // padding to the widest vertex. A block gets a palette when that is cheaper than its rows
-// (paletteIsCheaper() in packed_skin.cpp); DQS and CoR always read the rows, since they
-// align signs to each vertex's heaviest influence.
+// (paletteIsCheaper() in packed_skin.cpp). CoR reads the palettes too, with each joint's
+// hemisphere sign from a per-frame table (kernel_args.hpp); DQS always reads the rows.
 #pragma once
 
 #include <cstdint>
