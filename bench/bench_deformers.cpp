@@ -222,14 +222,21 @@ std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, bool dense) {
     return psd;
 }
 
+// The pose the PSD cases skin: every joint but the root turned a little, between the
+// examples (each of which bends one joint further), so that every example has a weight.
+Pose psdPose(const Character& c) {
+    Pose pose = Pose::rest(c.skeleton);
+    for (int j = 1; j < c.skeleton.size(); ++j) setJointEuler(c.skeleton, pose, j, Vec3(0.2f, 0.05f, 0.1f));
+    return pose;
+}
+
 // LBS with eight pose-space examples: the RBF weights, the corrected blocks of the packed
 // rest mesh, and the skinning of it (args: dense 0/1).
 void Psd8(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
     const auto psd = eightExamples(which, state.range(0) != 0);
     const SkinningMethod& lbs = *findSkinningMethod("lbs");
-    Pose pose = Pose::rest(c->skeleton);
-    for (int j = 1; j < c->skeleton.size(); ++j) setJointEuler(c->skeleton, pose, j, Vec3(0.2f, 0.05f, 0.1f));
+    const Pose pose = psdPose(*c);
     AffineList world, m;
     forwardKinematics(c->skeleton, pose, world);
     skinningTransforms(world, c->inverseBinds, m);
@@ -250,13 +257,12 @@ void Psd8(benchmark::State& state, Rig which) {
 }
 
 // Psd8's corrected rest mesh alone (the RBF weights and the corrected blocks), without the
-// skinning, to tell the two apart (args: dense 0/1, which pose: 0 Psd8's, 1 the rest pose).
+// skinning, to tell the two apart (args: dense 0/1).
 void Psd8Rest(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
     const auto psd = eightExamples(which, state.range(0) != 0);
     const SkinningMethod& lbs = *findSkinningMethod("lbs");
-    Pose pose = Pose::rest(c->skeleton);
-    for (int j = 1; j < c->skeleton.size(); ++j) setJointEuler(c->skeleton, pose, j, Vec3(0.2f, 0.05f, 0.1f));
+    const Pose pose = psdPose(*c);
     PackedCorrectedRest rest;
     psd->correctedRestPacked(lbs, pose, rest);
     for (auto _ : state) {
