@@ -488,8 +488,8 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
     blend.joints = jointCount_;
     blend.s = smoothedRest.data();
     runStageBaseline(Stage::Blend, blend, 0, weldedBlocks);
-    std::vector<float> p(4 * wn, 0.0f);
-    for (std::size_t w = 0; w < wn; ++w) p[4 * w] = blend.s[4 * w], p[4 * w + 1] = blend.s[4 * w + 1], p[4 * w + 2] = blend.s[4 * w + 2];
+    // Already DeltaMush's layout (x y z and a spare per welded vertex), as frameAt reads it.
+    const std::vector<float>& p = smoothedRest;
     restFrames_.resize(wn);
     for (std::size_t w = 0; w < wn; ++w) restFrames_[w] = d.frameAt(p, static_cast<std::uint32_t>(w));
     std::vector<Vec3> restNormals;
