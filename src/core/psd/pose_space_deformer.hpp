@@ -21,9 +21,9 @@
 // blocks of the PackedSkin layout, each with only the examples that move it, and a frame
 // rewrites only those blocks of a buffer that keeps the rest everywhere else, so a frame
 // costs the RBF weights and a few FMAs per corrected vertex and example, not a pass over
-// the mesh. Deltas are stored as 16-bit integers with a scale per block row where that
-// keeps them within rounding (Corrections), and examples whose weight is exactly zero this
-// frame are skipped.
+// the mesh. Deltas are stored as 16-bit integers with a scale per block and example where
+// that keeps them within rounding (Corrections), and examples whose weight is exactly zero
+// this frame are skipped.
 #pragma once
 
 #include <cstdint>
@@ -86,9 +86,9 @@ public:
         // A 16-bit entry r is example quantizedExample[r]'s 48 deltas as integers, delta j
         // being quantizedScale[r] * quantizedDeltas[48 r + j]: half the bytes of floats,
         // which is what a frame on a big mesh is bound by. The scale is the entry's largest
-        // |delta| / 32767, so each coordinate is off by at most scale / 2; an entry is kept in 16 bits only where every vertex's correction is
-        // then off by at most `rounding` (what the deformer already drops as rounding), and
-        // in floats (floatExample, 48 floats at floatDeltas[48 r]) where its range is too
+        // |delta| / 32767, so each coordinate is off by at most scale / 2; an entry is kept
+        // in 16 bits only where every vertex's correction is then off by at most `rounding`
+        // (what the deformer already drops as rounding), and in floats (floatExample, 48 floats at floatDeltas[48 r]) where its range is too
         // large for that.
         float rounding = 0;
         std::vector<std::uint32_t> blocks, quantizedBegin{0}, floatBegin{0};
