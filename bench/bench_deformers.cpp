@@ -191,10 +191,12 @@ void CorPrecompute(benchmark::State& state) {
 }
 
 // Eight sculpted examples, each bending joint e a little and pushing the surface out near
-// it (local sculpts, as an artist makes them), or everywhere (`dense`: every vertex in
-// every example, the worst case).
-std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, bool dense) {
-    static std::map<std::pair<Rig, bool>, std::shared_ptr<const PoseSpaceDeformer>> made;
+// it (local sculpts, as an artist makes them), or everywhere (`dense` 1: every vertex in
+// every example, the worst case for the vertex count), or everywhere by an amount that
+// varies over the surface (`dense` 2: a sine of the position, so that neighbouring
+// vertices get different corrections and no block's rows are uniform).
+std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, int dense) {
+    static std::map<std::pair<Rig, int>, std::shared_ptr<const PoseSpaceDeformer>> made;
     auto& psd = made[{which, dense}];
     if (psd) return psd;
     const CharacterPtr c = rig(which);
@@ -213,7 +215,10 @@ std::shared_ptr<const PoseSpaceDeformer> eightExamples(Rig which, bool dense) {
         const float reach = 0.1f * 2.0f * bounds.radius();
         for (std::size_t v = 0; v < ex.target.size(); ++v) {
             const float d = (ex.target[v] - center).norm();
-            if (dense || d < reach) ex.target[v] += 0.01f * reach * Vec3(1.0f, 0.5f, 0.25f);
+            const Vec3 p = c->mesh.positions[v] / reach;
+            const float wave = std::sin(10.0f * (p.x() + 2.0f * p.y() + 3.0f * p.z()) + float(e));
+            const float amount = dense == 2 ? 1.0f + 0.5f * wave : 1.0f;
+            if (dense || d < reach) ex.target[v] += amount * 0.01f * reach * Vec3(1.0f, 0.5f, 0.25f);
         }
         ex.source = "bench";
         examples.push_back(std::move(ex));
@@ -234,7 +239,7 @@ Pose psdPose(const Character& c) {
 // rest mesh, and the skinning of it (args: dense 0/1).
 void Psd8(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
-    const auto psd = eightExamples(which, state.range(0) != 0);
+    const auto psd = eightExamples(which, static_cast<int>(state.range(0)));
     const SkinningMethod& lbs = *findSkinningMethod("lbs");
     const Pose pose = psdPose(*c);
     AffineList world, m;
@@ -257,10 +262,10 @@ void Psd8(benchmark::State& state, Rig which) {
 }
 
 // Psd8's corrected rest mesh alone (the RBF weights and the corrected blocks), without the
-// skinning, to tell the two apart (args: dense 0/1).
+// skinning, to tell the two apart (args: dense 0/1/2), and how its entries are stored.
 void Psd8Rest(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
-    const auto psd = eightExamples(which, state.range(0) != 0);
+    const auto psd = eightExamples(which, static_cast<int>(state.range(0)));
     const SkinningMethod& lbs = *findSkinningMethod("lbs");
     const Pose pose = psdPose(*c);
     PackedCorrectedRest rest;
@@ -272,10 +277,14 @@ void Psd8Rest(benchmark::State& state, Rig which) {
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(c->mesh.positions.size()));
     const auto& corr = psd->corrections(lbs);
-    const double entries = double(corr.quantizedExample.size() + corr.floatExample.size());
+    const double uniform = double(corr.uniformExample.size()), bytes = double(corr.byteExample.size()),
+                 quantized = double(corr.quantizedExample.size());
+    const double entries = std::max(1.0, uniform + bytes + quantized + double(corr.floatExample.size()));
     state.counters["blocks"] = double(corr.blocks.size());
     state.counters["entries_per_block"] = entries / double(std::max<std::size_t>(1, corr.blocks.size()));
-    state.counters["in_16_bits"] = double(corr.quantizedExample.size()) / std::max(1.0, entries);
+    state.counters["uniform"] = uniform / entries;
+    state.counters["in_8_bits"] = bytes / entries;
+    state.counters["in_16_bits"] = quantized / entries;
 }
 
 }  // namespace
@@ -300,12 +309,14 @@ const bool kRegistered = [] {
             ->ArgNames({"dense"})
             ->Arg(0)
             ->Arg(1)
+            ->Arg(2)
             ->Unit(benchmark::kMicrosecond);
     for (Rig which : {kModel1, kTube1M})
         benchmark::RegisterBenchmark(("Psd8Rest/lbs/" + std::string(kRigNames[which])).c_str(), Psd8Rest, which)
             ->ArgNames({"dense"})
             ->Arg(0)
             ->Arg(1)
+            ->Arg(2)
             ->Unit(benchmark::kMicrosecond);
     return true;
 }();

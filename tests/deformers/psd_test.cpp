@@ -329,3 +329,59 @@ TEST(PoseSpaceDeformer, BigMeshesGetTheSameCorrectionsThroughStreamingStores) {
     lbs.skin({*c, t, {}, packed.positions}, {out, {}}, {});
     EXPECT_GT(maxDistance(out, skinned(*c, lbs, two[0].pose)), 1e-3 * diagonal) << "the sculpt must show";
 }
+
+// Each block and example in the fewest bytes that stay within rounding: on a tube whose
+// blocks each hold part of one ring (vertices with the same weights), a sculpt that moves
+// the surface by a small constant is stored as uniform entries, a small radial swelling
+// (rows that vary a little across a block) as 8-bit ones and a larger one as 16-bit ones.
+// One deformer holds the three, so its blocks mix the kinds; each example is reproduced
+// within 2e-6 of the diagonal (the storage adds at most the rounding threshold per vertex
+// in rest space), which a kind added with the wrong scale, offset or row fails. Run on a
+// mesh under 4 MiB (ordinary stores) and on one over (AVX-512 streaming stores).
+TEST(PoseSpaceDeformer, BlockEntriesTakeTheFewestBytesThatStayWithinRounding) {
+    for (const int sides : {64, 512}) {
+        TubeRigSpec spec;
+        spec.sides = sides;
+        spec.rings = sides == 64 ? 20 : 700;  // 700 x 512: 4.3 MB of packed rest positions
+        const CharacterPtr c = makeTubeRig(spec);
+        const float diagonal = 2.0f * boundsOf(c->mesh.positions).radius();
+        const Vec3 poses[] = {{0, 0, 1.2f}, {0, 0, -0.9f}, {1.3f, 0, 0}};
+        std::vector<PsdExample> sculpts;
+        for (int k = 0; k < 3; ++k) {
+            const Pose p = elbow(*c, poses[k]);
+            std::vector<Vec3> target = skinned(*c, method("lbs"), p);
+            for (std::size_t v = 0; v < target.size(); ++v) {
+                const Vec3 radial(0, c->mesh.positions[v].y() / spec.radius, c->mesh.positions[v].z() / spec.radius);
+                target[v] += k == 0 ? Vec3(1e-3f * diagonal * Vec3(1.0f, 0.5f, 0.25f))
+                                    : Vec3((k == 1 ? 1e-4f : 1e-2f) * diagonal * radial);
+            }
+            sculpts.push_back({p, target, "test", k + 1});
+        }
+        const PoseSpaceDeformer psd(c, sculpts);
+        const auto& corr = psd.corrections(method("lbs"));
+        auto share = [](const std::vector<std::uint32_t>& kindExample, std::uint32_t example, std::size_t of) {
+            return double(std::count(kindExample.begin(), kindExample.end(), example)) / double(of);
+        };
+        const std::size_t blocks = corr.blocks.size();
+        EXPECT_GT(share(corr.uniformExample, 0, blocks), 0.9) << sides;
+        EXPECT_GT(share(corr.byteExample, 1, blocks), 0.9) << sides;
+        EXPECT_GT(share(corr.quantizedExample, 2, blocks), 0.9) << sides;
+        for (const char* id : kMethods) {
+            if (sides == 512 && std::string(id) != "lbs") continue;  // the big mesh: the streaming pass once
+            const SkinningMethod& m = method(id);
+            for (const PsdExample& e : psd.examples()) {
+                AffineList world, t;
+                forwardKinematics(c->skeleton, e.pose, world);
+                skinningTransforms(world, c->inverseBinds, t);
+                PackedCorrectedRest packed;
+                psd.correctedRestPacked(m, e.pose, packed);
+                std::vector<Vec3> out(c->mesh.positions.size()), rest;
+                m.skin({*c, t, {}, packed.positions}, {out, {}}, {});
+                EXPECT_LE(maxDistance(out, e.target), 2e-6 * diagonal) << sides << " " << id << " example " << e.line;
+                psd.correctedRest(m, e.pose, rest);
+                m.skin({*c, t, rest}, {out, {}}, {});
+                EXPECT_LE(maxDistance(out, e.target), 2e-6 * diagonal) << sides << " " << id << " example " << e.line;
+            }
+        }
+    }
+}

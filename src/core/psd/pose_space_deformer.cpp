@@ -40,7 +40,8 @@ std::string where(const PsdExample& e) { return e.line > 0 ? "line " + std::to_s
 // PackedSkin's layout: blocks of 16 vertices, a row of x's, one of y's, one of z's.
 constexpr std::size_t kPackedLanes = PackedSkin::kBlockVertices;
 constexpr std::size_t kPackedBlockFloats = 3 * kPackedLanes;
-constexpr float kQuantizedMax = 32767;
+constexpr float kQuantizedMax = 32767;  // 16-bit entries
+constexpr float kByteMax = 127;          // 8-bit entries
 // Corrected rest meshes this big (~350,000 vertices) are written with streaming stores.
 constexpr std::size_t kStreamingBytes = std::size_t{4} << 20;
 
@@ -54,25 +55,53 @@ std::size_t vertexOfLane(const PackedSkin& packed, std::size_t block, std::size_
     return slot < n ? static_cast<std::size_t>(packed.vertexOfSlot(slot)) : n;
 }
 
-// The corrections' arrays as plain pointers, for the kernel below.
+// The corrections' arrays as plain pointers, for the kernels below.
 struct BlockEntries {
-    const std::uint32_t *quantizedBegin, *floatBegin;
+    const std::uint32_t *uniformBegin, *byteBegin, *quantizedBegin, *floatBegin;
+    const std::uint32_t* uniformExample;
+    const float* uniformDeltas;
+    const std::uint32_t* byteExample;
+    const float *byteOffsets, *byteScale;
+    const std::int8_t* byteDeltas;
     const std::uint32_t* quantizedExample;
     const float* quantizedScale;
     const std::int16_t* quantizedDeltas;
     const std::uint32_t* floatExample;
     const float* floatDeltas;
     explicit BlockEntries(const PoseSpaceDeformer::Corrections& c)
-        : quantizedBegin(c.quantizedBegin.data()), floatBegin(c.floatBegin.data()),
-          quantizedExample(c.quantizedExample.data()), quantizedScale(c.quantizedScale.data()),
-          quantizedDeltas(c.quantizedDeltas.data()), floatExample(c.floatExample.data()), floatDeltas(c.floatDeltas.data()) {}
+        : uniformBegin(c.uniformBegin.data()), byteBegin(c.byteBegin.data()), quantizedBegin(c.quantizedBegin.data()),
+          floatBegin(c.floatBegin.data()), uniformExample(c.uniformExample.data()), uniformDeltas(c.uniformDeltas.data()),
+          byteExample(c.byteExample.data()), byteOffsets(c.byteOffsets.data()), byteScale(c.byteScale.data()),
+          byteDeltas(c.byteDeltas.data()), quantizedExample(c.quantizedExample.data()),
+          quantizedScale(c.quantizedScale.data()), quantizedDeltas(c.quantizedDeltas.data()),
+          floatExample(c.floatExample.data()), floatDeltas(c.floatDeltas.data()) {}
 };
 
+// What block i's uniform entries and its 8-bit entries' midpoints add to each of its rows
+// (x, y, z): one number a row, added to the 16 lanes once, after the per-lane entries.
+inline void addRowShifts(const BlockEntries& e, std::size_t i, const float* weights, float shift[3]) {
+    for (std::uint32_t r = e.uniformBegin[i]; r < e.uniformBegin[i + 1]; ++r) {
+        const float w = weights[e.uniformExample[r]];
+        for (int row = 0; row < 3; ++row) shift[row] += w * e.uniformDeltas[3 * std::size_t(r) + row];
+    }
+    for (std::uint32_t r = e.byteBegin[i]; r < e.byteBegin[i + 1]; ++r) {
+        const float w = weights[e.byteExample[r]];
+        for (int row = 0; row < 3; ++row) shift[row] += w * e.byteOffsets[3 * std::size_t(r) + row];
+    }
+}
+
 // sum (a block's 48 floats) += each of block i's entries times its example's weight. An
-// example whose weight is exactly zero adds exactly nothing, so it is skipped. 48
-// contiguous values and one broadcast factor per entry: the compiler vectorizes each into
-// loads, (for 16 bits) a widening conversion, and FMAs.
+// example whose weight is exactly zero adds exactly nothing, so its per-lane entries are
+// skipped. 48 contiguous values and one broadcast factor per entry: the compiler
+// vectorizes each into loads, (for integers) a widening conversion, and FMAs.
 inline void addBlockEntries(const BlockEntries& e, std::size_t i, const float* weights, float* __restrict sum) {
+    for (std::uint32_t r = e.byteBegin[i]; r < e.byteBegin[i + 1]; ++r) {
+        const float w = weights[e.byteExample[r]];
+        if (w == 0.0f) continue;
+        const float s = w * e.byteScale[r];
+        const std::int8_t* __restrict q = e.byteDeltas + kPackedBlockFloats * std::size_t(r);
+        for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += s * float(q[c]);
+    }
     for (std::uint32_t r = e.quantizedBegin[i]; r < e.quantizedBegin[i + 1]; ++r) {
         const float w = weights[e.quantizedExample[r]];
         if (w == 0.0f) continue;
@@ -86,6 +115,9 @@ inline void addBlockEntries(const BlockEntries& e, std::size_t i, const float* w
         const float* __restrict d = e.floatDeltas + kPackedBlockFloats * std::size_t(r);
         for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += w * d[c];
     }
+    float shift[3] = {0, 0, 0};
+    addRowShifts(e, i, weights, shift);
+    for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += shift[c / kPackedLanes];
 }
 
 // out block = rest block + its entries' weighted deltas, for each corrected block: one
@@ -108,9 +140,29 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 // first being read into the cache (the read a plain store makes), a third of this pass's
 // traffic on a big mesh. `out` must be 64-byte aligned (CacheLineAllocator). The same
 // arithmetic as addBlockEntries, in the same order.
-// 16 16-bit integers as 16 floats.
-__attribute__((target("avx512f,avx512bw"))) inline __m512 widen16(const std::int16_t* q) {
+// 16 8-bit or 16-bit integers as 16 floats.
+__attribute__((target("avx512f,avx512bw"))) inline __m512 widen(const std::int8_t* q) {
+    return _mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q))));
+}
+__attribute__((target("avx512f,avx512bw"))) inline __m512 widen(const std::int16_t* q) {
     return _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(q))));
+}
+
+// x, y, z (a block's rows) += w * each row of 48 integers, for entries [begin, end).
+template <class Integer>
+__attribute__((target("avx512f,avx512bw"))) inline void addIntegerEntries(std::uint32_t begin, std::uint32_t end,
+                                                                         const std::uint32_t* example, const float* scale,
+                                                                         const Integer* deltas, const float* weights,
+                                                                         __m512& x, __m512& y, __m512& z) {
+    for (std::uint32_t r = begin; r < end; ++r) {
+        const float w = weights[example[r]];
+        if (w == 0.0f) continue;
+        const __m512 s = _mm512_set1_ps(w * scale[r]);
+        const Integer* q = deltas + kPackedBlockFloats * std::size_t(r);
+        x = _mm512_fmadd_ps(s, widen(q), x);
+        y = _mm512_fmadd_ps(s, widen(q + 16), y);
+        z = _mm512_fmadd_ps(s, widen(q + 32), z);
+    }
 }
 
 __attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(std::size_t count, const std::uint32_t* blocks,
@@ -119,15 +171,9 @@ __attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(st
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t o = std::size_t(blocks[i]) * kPackedBlockFloats;
         __m512 x = _mm512_loadu_ps(rest + o), y = _mm512_loadu_ps(rest + o + 16), z = _mm512_loadu_ps(rest + o + 32);
-        for (std::uint32_t r = e.quantizedBegin[i]; r < e.quantizedBegin[i + 1]; ++r) {
-            const float w = weights[e.quantizedExample[r]];
-            if (w == 0.0f) continue;
-            const __m512 s = _mm512_set1_ps(w * e.quantizedScale[r]);
-            const std::int16_t* q = e.quantizedDeltas + kPackedBlockFloats * std::size_t(r);
-            x = _mm512_fmadd_ps(s, widen16(q), x);
-            y = _mm512_fmadd_ps(s, widen16(q + 16), y);
-            z = _mm512_fmadd_ps(s, widen16(q + 32), z);
-        }
+        addIntegerEntries(e.byteBegin[i], e.byteBegin[i + 1], e.byteExample, e.byteScale, e.byteDeltas, weights, x, y, z);
+        addIntegerEntries(e.quantizedBegin[i], e.quantizedBegin[i + 1], e.quantizedExample, e.quantizedScale,
+                          e.quantizedDeltas, weights, x, y, z);
         for (std::uint32_t r = e.floatBegin[i]; r < e.floatBegin[i + 1]; ++r) {
             const float w = weights[e.floatExample[r]];
             if (w == 0.0f) continue;
@@ -137,11 +183,79 @@ __attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(st
             y = _mm512_fmadd_ps(s, _mm512_loadu_ps(d + 16), y);
             z = _mm512_fmadd_ps(s, _mm512_loadu_ps(d + 32), z);
         }
-        _mm512_stream_ps(out + o, x);
-        _mm512_stream_ps(out + o + 16, y);
-        _mm512_stream_ps(out + o + 32, z);
+        float shift[3] = {0, 0, 0};
+        addRowShifts(e, i, weights, shift);
+        _mm512_stream_ps(out + o, _mm512_add_ps(x, _mm512_set1_ps(shift[0])));
+        _mm512_stream_ps(out + o + 16, _mm512_add_ps(y, _mm512_set1_ps(shift[1])));
+        _mm512_stream_ps(out + o + 32, _mm512_add_ps(z, _mm512_set1_ps(shift[2])));
     }
     _mm_sfence();  // the streamed lines are visible before the skinning reads them
+}
+
+// The largest error of a vertex's correction (lanes `real` of a block) when `delta` is
+// stored as `approx`.
+float worstError(const float* delta, const float* approx, const bool* real) {
+    float worst = 0;
+    for (std::size_t l = 0; l < kPackedLanes; ++l) {
+        if (!real[l]) continue;
+        Vec3 error;
+        for (int row = 0; row < 3; ++row) error[row] = delta[row * kPackedLanes + l] - approx[row * kPackedLanes + l];
+        worst = std::max(worst, error.norm());
+    }
+    return worst;
+}
+
+// Example `example`'s 48 deltas of a block (zero in the padding lanes, those not `real`)
+// as the first kind of entry (Corrections) whose every vertex is within `keep` of them,
+// appended to `out`'s arrays of that kind.
+void appendBlockEntry(std::uint32_t example, const float* delta, const bool* real, float keep,
+                      PoseSpaceDeformer::Corrections& out) {
+    float midpoint[3], approx[kPackedBlockFloats];
+    for (int row = 0; row < 3; ++row) {
+        float lo = INFINITY, hi = -INFINITY;
+        for (std::size_t l = 0; l < kPackedLanes; ++l)
+            if (real[l]) lo = std::min(lo, delta[row * kPackedLanes + l]), hi = std::max(hi, delta[row * kPackedLanes + l]);
+        midpoint[row] = 0.5f * (lo + hi);
+    }
+    for (std::size_t j = 0; j < kPackedBlockFloats; ++j) approx[j] = midpoint[j / kPackedLanes];
+    if (worstError(delta, approx, real) <= keep) {
+        out.uniformExample.push_back(example);
+        out.uniformDeltas.insert(out.uniformDeltas.end(), midpoint, midpoint + 3);
+        return;
+    }
+    float largest = 0;  // of |delta - midpoint|; not zero, or the uniform entry would have done
+    for (std::size_t j = 0; j < kPackedBlockFloats; ++j)
+        if (real[j % kPackedLanes]) largest = std::max(largest, std::abs(delta[j] - approx[j]));
+    float scale = largest / kByteMax;
+    std::int8_t bytes[kPackedBlockFloats];
+    for (std::size_t j = 0; j < kPackedBlockFloats; ++j) {
+        const float residual = real[j % kPackedLanes] ? delta[j] - approx[j] : 0.0f;
+        bytes[j] = static_cast<std::int8_t>(std::clamp(std::lround(residual / scale), -127L, 127L));
+        approx[j] += scale * float(bytes[j]);
+    }
+    if (worstError(delta, approx, real) <= keep) {
+        out.byteExample.push_back(example);
+        out.byteOffsets.insert(out.byteOffsets.end(), midpoint, midpoint + 3);
+        out.byteScale.push_back(scale);
+        out.byteDeltas.insert(out.byteDeltas.end(), bytes, bytes + kPackedBlockFloats);
+        return;
+    }
+    largest = 0;
+    for (std::size_t j = 0; j < kPackedBlockFloats; ++j) largest = std::max(largest, std::abs(delta[j]));
+    scale = largest / kQuantizedMax;
+    std::int16_t quantized[kPackedBlockFloats];
+    for (std::size_t j = 0; j < kPackedBlockFloats; ++j) {
+        quantized[j] = static_cast<std::int16_t>(std::clamp(std::lround(delta[j] / scale), -32767L, 32767L));
+        approx[j] = scale * float(quantized[j]);
+    }
+    if (worstError(delta, approx, real) <= keep) {
+        out.quantizedExample.push_back(example);
+        out.quantizedScale.push_back(scale);
+        out.quantizedDeltas.insert(out.quantizedDeltas.end(), quantized, quantized + kPackedBlockFloats);
+        return;
+    }
+    out.floatExample.push_back(example);
+    out.floatDeltas.insert(out.floatDeltas.end(), delta, delta + kPackedBlockFloats);
 }
 
 std::atomic<std::uint64_t> nextSerial{1};
@@ -310,48 +424,32 @@ const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const Skinn
         for (std::size_t e = 0; e < k; ++e) moves = moves || dense[v * k + e].norm() > keep;
         if (moves) result->vertices.push_back(static_cast<std::uint32_t>(v));
     }
-    // By blocks of the packed layout, each example only where it moves a vertex, in 16 bits
-    // where that keeps every vertex within `keep`, else in floats.
+    // By blocks of the packed layout, each example only where it moves a vertex, in the
+    // fewest bytes that keep every vertex within `keep` (appendBlockEntry).
     result->rounding = keep;
     const PackedSkin& packed = *packedSkin(c);  // its slots, which may not be mesh order
     const std::size_t blockCount = std::size_t(packed.blockCount());
     float delta[kPackedBlockFloats];
-    std::int16_t quantized[kPackedBlockFloats];
+    bool real[kPackedLanes];
     for (std::size_t b = 0; b < blockCount; ++b) {
         bool any = false;
         for (std::size_t e = 0; e < k; ++e) {
             bool moves = false;
             for (std::size_t l = 0; l < kPackedLanes; ++l) {
                 const std::size_t v = vertexOfLane(packed, b, l);
-                const Vec3 d = v < n ? dense[v * k + e] : Vec3::Zero();
+                real[l] = v < n;
+                const Vec3 d = real[l] ? dense[v * k + e] : Vec3::Zero();
                 moves = moves || d.norm() > keep;
                 for (int row = 0; row < 3; ++row) delta[row * kPackedLanes + l] = d[row];
             }
             if (!moves) continue;
             any = true;
-            float largest = 0;
-            for (float x : delta) largest = std::max(largest, std::abs(x));
-            const float scale = largest / kQuantizedMax;
-            for (std::size_t j = 0; j < kPackedBlockFloats; ++j)
-                quantized[j] = static_cast<std::int16_t>(std::clamp(std::lround(delta[j] / scale), -32767L, 32767L));
-            float worst = 0;  // the largest error of a vertex's correction in 16 bits
-            for (std::size_t l = 0; l < kPackedLanes; ++l) {
-                Vec3 error;
-                for (int row = 0; row < 3; ++row)
-                    error[row] = delta[row * kPackedLanes + l] - scale * float(quantized[row * kPackedLanes + l]);
-                worst = std::max(worst, error.norm());
-            }
-            if (worst <= keep) {
-                result->quantizedExample.push_back(static_cast<std::uint32_t>(e));
-                result->quantizedScale.push_back(scale);
-                result->quantizedDeltas.insert(result->quantizedDeltas.end(), quantized, quantized + kPackedBlockFloats);
-            } else {
-                result->floatExample.push_back(static_cast<std::uint32_t>(e));
-                result->floatDeltas.insert(result->floatDeltas.end(), delta, delta + kPackedBlockFloats);
-            }
+            appendBlockEntry(static_cast<std::uint32_t>(e), delta, real, keep, *result);
         }
         if (!any) continue;
         result->blocks.push_back(static_cast<std::uint32_t>(b));
+        result->uniformBegin.push_back(static_cast<std::uint32_t>(result->uniformExample.size()));
+        result->byteBegin.push_back(static_cast<std::uint32_t>(result->byteExample.size()));
         result->quantizedBegin.push_back(static_cast<std::uint32_t>(result->quantizedExample.size()));
         result->floatBegin.push_back(static_cast<std::uint32_t>(result->floatExample.size()));
     }

@@ -21,9 +21,9 @@
 // blocks of the PackedSkin layout, each with only the examples that move it, and a frame
 // rewrites only those blocks of a buffer that keeps the rest everywhere else, so a frame
 // costs the RBF weights and a few FMAs per corrected vertex and example, not a pass over
-// the mesh. Deltas are stored as 16-bit integers with a scale per block and example where
-// that keeps them within rounding (Corrections), and examples whose weight is exactly zero
-// this frame are skipped.
+// the mesh. Each block and example's deltas are stored in as few bytes as keep them within
+// rounding (Corrections: one delta for the block's rows, 8-bit or 16-bit integers with a
+// scale, or floats), and examples whose weight is exactly zero this frame are skipped.
 #pragma once
 
 #include <cstdint>
@@ -79,19 +79,26 @@ public:
         // The same by blocks of the PackedSkin layout (16 vertices; x row, y row, z row), each
         // block with only the examples that move it: an example whose corrections of a block
         // are all within rounding (the `vertices` threshold, `rounding` below) has no entry
-        // there, so a local sculpt costs only the blocks it touches. Block blocks[i] has the
-        // 16-bit entries [quantizedBegin[i], quantizedBegin[i + 1]) and the float ones
-        // [floatBegin[i], floatBegin[i + 1]).
-        //
-        // A 16-bit entry r is example quantizedExample[r]'s 48 deltas as integers, delta j
-        // being quantizedScale[r] * quantizedDeltas[48 r + j]: half the bytes of floats,
-        // which is what a frame on a big mesh is bound by. The scale is the entry's largest
-        // |delta| / 32767, so each coordinate is off by at most scale / 2; an entry is kept
-        // in 16 bits only where every vertex's correction is then off by at most `rounding`
-        // (what the deformer already drops as rounding), and in floats (floatExample, 48 floats at floatDeltas[48 r]) where its range is too
-        // large for that.
+        // there, so a local sculpt costs only the blocks it touches. A frame on a big mesh is
+        // bound by reading these entries, so each is stored in the fewest bytes that keep
+        // every vertex's correction within `rounding` (what the deformer already drops as
+        // rounding) of the exact one, the first of these kinds that does:
+        //  - uniform: 3 floats, the block's x, y and z delta (every lane of a row the same
+        //    within rounding: a smooth sculpt over 16 neighbouring vertices of a fine mesh);
+        //  - 8-bit: each row's midpoint (3 floats) plus byteScale[r] * byteDeltas[48 r + j],
+        //    the scale being the largest |delta - midpoint| / 127: rows that vary a little;
+        //  - 16-bit: the 48 deltas as quantizedScale[r] * quantizedDeltas[48 r + j], the
+        //    scale being the entry's largest |delta| / 32767;
+        //  - float: 48 floats at floatDeltas[48 r], where the range is too large for those.
+        // Block blocks[i] has the entries [kindBegin[i], kindBegin[i + 1]) of each kind, entry r
+        // of a kind being example kindExample[r]'s.
         float rounding = 0;
-        std::vector<std::uint32_t> blocks, quantizedBegin{0}, floatBegin{0};
+        std::vector<std::uint32_t> blocks, uniformBegin{0}, byteBegin{0}, quantizedBegin{0}, floatBegin{0};
+        std::vector<std::uint32_t> uniformExample;
+        std::vector<float> uniformDeltas;  // 3 an entry: x, y, z
+        std::vector<std::uint32_t> byteExample;
+        std::vector<float> byteOffsets, byteScale;  // 3 offsets (x, y, z rows) and 1 scale an entry
+        std::vector<std::int8_t> byteDeltas;
         std::vector<std::uint32_t> quantizedExample;
         std::vector<float> quantizedScale;
         std::vector<std::int16_t> quantizedDeltas;
