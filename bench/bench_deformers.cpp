@@ -236,7 +236,7 @@ Pose psdPose(const Character& c) {
 }
 
 // LBS with eight pose-space examples: the RBF weights, the corrected blocks of the packed
-// rest mesh, and the skinning of it (args: dense 0/1).
+// rest mesh, and the skinning of it (args: dense 0/1/2, eightExamples).
 void Psd8(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
     const auto psd = eightExamples(which, static_cast<int>(state.range(0)));
