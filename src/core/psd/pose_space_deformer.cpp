@@ -117,7 +117,8 @@ inline void addBlockEntries(const BlockEntries& e, std::size_t i, const float* w
     }
     float shift[3] = {0, 0, 0};
     addRowShifts(e, i, weights, shift);
-    for (std::size_t c = 0; c < kPackedBlockFloats; ++c) sum[c] += shift[c / kPackedLanes];
+    for (int row = 0; row < 3; ++row)
+        for (std::size_t l = 0; l < kPackedLanes; ++l) sum[row * kPackedLanes + l] += shift[row];
 }
 
 // out block = rest block + its entries' weighted deltas, for each corrected block: one
@@ -136,10 +137,12 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     }
 }
 
-// The same pass in AVX-512 with streaming stores: a corrected block goes to memory without
-// first being read into the cache (the read a plain store makes), a third of this pass's
-// traffic on a big mesh. `out` must be 64-byte aligned (CacheLineAllocator). The same
-// arithmetic as addBlockEntries, in the same order.
+// The same pass in AVX-512 intrinsics, which the compiler's vectorization of
+// addBlockEntries does not match (Psd8Rest on Model1, dense: 9 us against 16.5), and with
+// streaming stores where kStreaming: a corrected block goes to memory without first being
+// read into the cache (the read a plain store makes), a third of this pass's traffic on a
+// big mesh; `out` must then be 64-byte aligned (CacheLineAllocator). The same arithmetic
+// as addBlockEntries, in the same order.
 // 16 8-bit or 16-bit integers as 16 floats.
 __attribute__((target("avx512f,avx512bw"))) inline __m512 widen(const std::int8_t* q) {
     return _mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q))));
@@ -165,9 +168,10 @@ __attribute__((target("avx512f,avx512bw"))) inline void addIntegerEntries(std::u
     }
 }
 
-__attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(std::size_t count, const std::uint32_t* blocks,
-                                                                             const BlockEntries& e, const float* weights,
-                                                                             const float* rest, float* out) {
+template <bool kStreaming>
+__attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsAvx512(std::size_t count, const std::uint32_t* blocks,
+                                                                          const BlockEntries& e, const float* weights,
+                                                                          const float* rest, float* out) {
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t o = std::size_t(blocks[i]) * kPackedBlockFloats;
         __m512 x = _mm512_loadu_ps(rest + o), y = _mm512_loadu_ps(rest + o + 16), z = _mm512_loadu_ps(rest + o + 32);
@@ -185,11 +189,20 @@ __attribute__((target("avx512f,avx512bw"))) void addBlockCorrectionsStreaming(st
         }
         float shift[3] = {0, 0, 0};
         addRowShifts(e, i, weights, shift);
-        _mm512_stream_ps(out + o, _mm512_add_ps(x, _mm512_set1_ps(shift[0])));
-        _mm512_stream_ps(out + o + 16, _mm512_add_ps(y, _mm512_set1_ps(shift[1])));
-        _mm512_stream_ps(out + o + 32, _mm512_add_ps(z, _mm512_set1_ps(shift[2])));
+        x = _mm512_add_ps(x, _mm512_set1_ps(shift[0]));
+        y = _mm512_add_ps(y, _mm512_set1_ps(shift[1]));
+        z = _mm512_add_ps(z, _mm512_set1_ps(shift[2]));
+        if constexpr (kStreaming) {
+            _mm512_stream_ps(out + o, x);
+            _mm512_stream_ps(out + o + 16, y);
+            _mm512_stream_ps(out + o + 32, z);
+        } else {
+            _mm512_storeu_ps(out + o, x);
+            _mm512_storeu_ps(out + o + 16, y);
+            _mm512_storeu_ps(out + o + 32, z);
+        }
     }
-    _mm_sfence();  // the streamed lines are visible before the skinning reads them
+    if constexpr (kStreaming) _mm_sfence();  // the streamed lines are visible before the skinning reads them
 }
 
 // The largest error of a vertex's correction (lanes `real` of a block) when `delta` is
@@ -364,17 +377,20 @@ void PoseSpaceDeformer::correctedRestPacked(const SkinningMethod& method, const 
     thread_local std::vector<float> w;
     exampleWeights(pose, weights);
     w.assign(weights.begin(), weights.end());
-    static const bool streaming = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
+    static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw");
     float* to = out.positions.data();
     // Streaming stores leave the corrected blocks in memory, not in the caches: right for a
     // buffer too big to be there when the skinning reads it, wrong for a small one, which
     // the skinning would then read back from memory (Model1: LBS on the corrected mesh took
     // 46 us instead of 30).
     const bool big = out.positions.size() * sizeof(float) >= kStreamingBytes;
-    if (streaming && big && reinterpret_cast<std::uintptr_t>(to) % 64 == 0)
-        addBlockCorrectionsStreaming(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
+    const BlockEntries entries(corr);
+    if (avx512 && big && reinterpret_cast<std::uintptr_t>(to) % 64 == 0)
+        addBlockCorrectionsAvx512<true>(corr.blocks.size(), corr.blocks.data(), entries, w.data(), rest.data(), to);
+    else if (avx512)
+        addBlockCorrectionsAvx512<false>(corr.blocks.size(), corr.blocks.data(), entries, w.data(), rest.data(), to);
     else
-        addBlockCorrections(corr.blocks.size(), corr.blocks.data(), BlockEntries(corr), w.data(), rest.data(), to);
+        addBlockCorrections(corr.blocks.size(), corr.blocks.data(), entries, w.data(), rest.data(), to);
 }
 
 const PoseSpaceDeformer::Corrections& PoseSpaceDeformer::corrections(const SkinningMethod& method) const {
