@@ -12,6 +12,7 @@
 #include "cli/model_options.hpp"
 #include "core/io/asset_spec.hpp"
 #include "core/pose/forward_kinematics.hpp"
+#include "core/skinning/huge_pages.hpp"
 #include "core/skinning/packed_skin.hpp"
 #include "core/skinning/random_rig.hpp"
 #include "core/skinning/scalar_skinning.hpp"
@@ -109,7 +110,16 @@ void runSkin(const SkinArgs& a) {
     SkinOptions opt;
     opt.pool = &pool;
     opt.simd = simd;
-    std::vector<Vec3> pos(vertices), nor(normals ? vertices : 0);
+    // The outputs in huge pages where granted, as the packed skin's arrays and the floor's
+    // buffers are (huge_pages.hpp): a caller's own buffers may be in 4 KiB pages, and the
+    // kernel then writes them somewhat slower than this.
+    std::vector<Vec3> pos, nor;
+    reserveInHugePages(pos, static_cast<std::size_t>(vertices));
+    pos.resize(static_cast<std::size_t>(vertices));
+    if (normals) {
+        reserveInHugePages(nor, static_cast<std::size_t>(vertices));
+        nor.resize(static_cast<std::size_t>(vertices));
+    }
     const auto [fastMedian, fastBest] = timeRuns(a.minTime, [&] {
         method.skin({*character, rig.skinTransforms, {}}, {pos, nor}, opt);
     });

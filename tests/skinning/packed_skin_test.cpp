@@ -3,6 +3,7 @@
 // vertex of the block, heaviest influence first, padding that weighs nothing.
 #include <gtest/gtest.h>
 
+#include "core/skinning/huge_pages.hpp"
 #include "core/skinning/kernels/kernel_args.hpp"
 #include "core/skinning/packed_skin.hpp"
 #include "core/skinning/random_rig.hpp"
@@ -193,4 +194,45 @@ TEST(PackedSkin, OnlyCharactersThatGainAreReordered) {
     EXPECT_FALSE(packedSkin(*makeTubeRig(spec))->permuted());
     SKIP_WITHOUT_COURSE_DATA();
     EXPECT_TRUE(packedSkin(*loadCourseModel(1))->permuted());
+}
+
+// reserveInHugePages (huge_pages.hpp) leaves the vector empty with room for n elements, for
+// sizes on either side of a huge page, so the fills that follow never reallocate.
+TEST(PackedSkin, ReservesRoomInHugePagesWithoutReallocating) {
+    const std::size_t pageFloats = kHugePageBytes / sizeof(float);
+    for (const std::size_t n : {std::size_t{1}, pageFloats - 1, 3 * pageFloats + 5}) {
+        std::vector<float> v(7, 1.0f);
+        reserveInHugePages(v, n);
+        EXPECT_TRUE(v.empty()) << n;
+        ASSERT_GE(v.capacity(), n) << n;
+        const float* before = v.data();
+        v.assign(n, 2.0f);
+        EXPECT_EQ(v.data(), before) << n;
+        EXPECT_EQ(v.front(), 2.0f);
+        EXPECT_EQ(v.back(), 2.0f);
+    }
+}
+
+// A skin whose arrays are big enough to be put in huge pages (200,000 vertices: 2.4 MB of
+// rest positions, 3.2 MB each of joints and weights) holds the same rows as the weights say,
+// every lane, as the small skins of the tests above: the rows were sized before being filled.
+TEST(PackedSkin, BigSkinsHoldTheirRowsToo) {
+    const RandomRig rig = makeRandomRig(200000, 4, 18, 3);
+    const PackedSkin p(rig.positions, rig.normals, rig.weights, PackedSkin::SlotOrder::MeshOrder);
+    ASSERT_GE(p.joints().size() * sizeof(std::int32_t), kHugePageBytes);
+    ASSERT_EQ(p.blockRows().back() * kBlock, p.joints().size());
+    ASSERT_EQ(p.weights().size(), p.joints().size());
+    for (int v = 0; v < p.vertexCount(); v += 97) {
+        const std::size_t b = static_cast<std::size_t>(v / kBlock), lane = static_cast<std::size_t>(v % kBlock);
+        float sum = 0.0f;
+        for (std::uint32_t r = p.blockRows()[b]; r < p.blockRows()[b + 1]; ++r) {
+            const float weight = p.weights()[r * kBlock + lane];
+            sum += weight;
+            EXPECT_EQ(weight, rig.weights.weight(v, static_cast<std::uint32_t>(p.joints()[r * kBlock + lane]))) << v;
+        }
+        EXPECT_NEAR(sum, 1.0f, 1e-5f) << v;
+        EXPECT_EQ(p.positions()[b * 3 * kBlock + lane], rig.positions[static_cast<std::size_t>(v)].x()) << v;
+        const Vec3 normal = rig.normals[static_cast<std::size_t>(v)].normalized();
+        EXPECT_EQ(p.normals()[b * 3 * kBlock + 2 * kBlock + lane], normal.z()) << v;
+    }
 }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/rig/mesh.hpp"
+#include "core/skinning/huge_pages.hpp"
 #include "core/skinning/kernels/kernel_args.hpp"
 
 namespace marionette {
@@ -143,9 +144,27 @@ PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec
         }
     }
 
+    // The arrays the kernels stream go into huge pages where granted (huge_pages.hpp): their
+    // sizes first, then the advice, then the writes.
     const int blocks = (vertexCount_ + kBlock - 1) / kBlock;
-    positions_.assign(static_cast<std::size_t>(blocks) * 3 * kBlock, 0.0f);
-    if (!normals.empty()) normals_.assign(positions_.size(), 0.0f);
+    // A block has as many rows as its widest vertex, and at least one: the padding lanes of a
+    // last block need a joint too.
+    std::vector<int> rowsOfBlock(static_cast<std::size_t>(blocks), 1);
+    for (int s = 0; s < vertexCount_; ++s) {
+        int& rows = rowsOfBlock[static_cast<std::size_t>(s / kBlock)];
+        rows = std::max(rows, w.influenceCount(order[static_cast<std::size_t>(s)]));
+    }
+    std::size_t rowEntries = 0;
+    for (const int rows : rowsOfBlock) rowEntries += static_cast<std::size_t>(rows) * kBlock;
+    const std::size_t setFloats = static_cast<std::size_t>(blocks) * 3 * kBlock;
+    reserveInHugePages(positions_, setFloats);
+    positions_.assign(setFloats, 0.0f);
+    if (!normals.empty()) {
+        reserveInHugePages(normals_, setFloats);
+        normals_.assign(setFloats, 0.0f);
+    }
+    reserveInHugePages(joints_, rowEntries);
+    reserveInHugePages(weights_, rowEntries);
     for (int s = 0; s < vertexCount_; ++s) {
         const int v = order[static_cast<std::size_t>(s)];
         putSoA(positions_, s, positions[v]);
@@ -159,8 +178,7 @@ PackedSkin::PackedSkin(const std::vector<Vec3>& positions, const std::vector<Vec
     std::vector<std::pair<float, std::int32_t>> row;
     for (int b = 0; b < blocks; ++b) {
         const int s0 = b * kBlock, s1 = std::min(s0 + kBlock, vertexCount_);
-        int rows = 1;  // at least one: the padding lanes of a last block need a joint too
-        for (int s = s0; s < s1; ++s) rows = std::max(rows, w.influenceCount(order[static_cast<std::size_t>(s)]));
+        const int rows = rowsOfBlock[static_cast<std::size_t>(b)];
         const std::size_t first = joints_.size();
         joints_.resize(first + static_cast<std::size_t>(rows) * kBlock, 0);
         weights_.resize(joints_.size(), 0.0f);

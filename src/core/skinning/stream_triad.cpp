@@ -2,33 +2,34 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
+#include <cstdint>
 #include <vector>
 
 #include "core/skinning/fast_skinning.hpp"
+#include "core/skinning/huge_pages.hpp"
 #include "core/skinning/kernels/kernel_args.hpp"
 
 namespace marionette {
 
 namespace {
-// 64-byte aligned float buffers, as the kernels' outputs are cache-line sized blocks.
-struct AlignedFree {
-    void operator()(float* p) const { ::operator delete[](p, std::align_val_t(64)); }
-};
-using Buffer = std::unique_ptr<float[], AlignedFree>;
-Buffer makeBuffer(std::size_t n, float value) {
-    Buffer b(static_cast<float*>(::operator new[](n * sizeof(float), std::align_val_t(64))));
-    std::fill(b.get(), b.get() + n, value);
-    return b;
+// n floats from a 64-byte boundary (the kernels' outputs are cache-line sized blocks), in
+// storage allocated as PackedSkin allocates the kernels' arrays: in huge pages where granted
+// (huge_pages.hpp), so that the floor is this memory's, not slower 4 KiB pages'.
+constexpr std::size_t kLineFloats = 64 / sizeof(float);
+float* makeBuffer(std::vector<float>& storage, std::size_t n, float value) {
+    reserveInHugePages(storage, n + kLineFloats - 1);
+    storage.assign(n + kLineFloats - 1, value);
+    const auto misalignment = reinterpret_cast<std::uintptr_t>(storage.data()) % 64;
+    return storage.data() + (misalignment ? (64 - misalignment) / sizeof(float) : 0);
 }
 }  // namespace
 
 TriadResult measureTriad(std::size_t bytes, ThreadPool& pool, int threads, double minTime) {
     const std::size_t n = std::max<std::size_t>(bytes / (3 * sizeof(float)), 256);
-    Buffer a = makeBuffer(n, 0.0f), b = makeBuffer(n, 1.0f), c = makeBuffer(n, 2.0f);
-    float* pa = a.get();
-    const float* pb = b.get();
-    const float* pc = c.get();
+    std::vector<float> a, b, c;
+    float* pa = makeBuffer(a, n, 0.0f);
+    const float* pb = makeBuffer(b, n, 1.0f);
+    const float* pc = makeBuffer(c, n, 2.0f);
     const float s = 3.0f;
     threads = std::max(1, std::min(threads, pool.threadCount()));
     const skinning_detail::TriadKernel kernel = bestSimdLevel() == SimdLevel::Avx512 ? skinning_detail::triadAvx512
