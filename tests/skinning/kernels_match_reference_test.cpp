@@ -146,6 +146,13 @@ TEST(KernelsMatchReference, RandomRigs) {
     }
 }
 
+// Arrays past a huge page (huge_pages.hpp): 200,000 vertices, every level and method.
+TEST(KernelsMatchReference, RigBigEnoughForHugePages) {
+    const Problem pb = randomProblem(200000, 4, 18);
+    expectMatches(pb, BlendKind::LinearBlend);
+    expectMatches(pb, BlendKind::DualQuaternion);
+}
+
 // A long chain: 300 joints, far past the permutes' 128, yet each block of neighbouring
 // vertices uses 2 to 4 of them, so LBS reads every block through its palette.
 TEST(KernelsMatchReference, LongChainThroughPalettes) {
@@ -226,6 +233,34 @@ TEST(KernelsMatchReference, MixedInfluenceCountsInOneBlock) {
     Problem pb{"mixed", p, n, w, randomRigidTransforms(12, 2.0f, 5)};
     expectMatches(pb, BlendKind::LinearBlend);
     expectMatches(pb, BlendKind::DualQuaternion);
+}
+
+// LBS renormalizes each blended normal with the kernels' invSqrtOrZero: unit length to
+// within 1e-6 whether the joints shrink or grow the normals a thousandfold, and a zero rest
+// normal stays exactly zero, not NaN, on every level. (A cheaper inverse square root must
+// pass this too: AVX-512's rsqrt14 estimate alone is off by up to 6e-5 and fails it.)
+TEST(KernelsMatchReference, LbsNormalsAreUnitAtAnyScaleAndZeroStaysZero) {
+    for (const float scale : {1e-3f, 1.0f, 1e3f}) {
+        Problem pb = randomProblem(1001, 4, 18);
+        for (Affine& m : pb.transforms) m.linear() *= scale;
+        for (std::size_t v = 0; v < pb.normals.size(); v += 7) pb.normals[v] = Vec3::Zero();
+        const PackedSkin packed(pb.positions, pb.normals, pb.weights);
+        for (SimdLevel level : supportedLevels()) {
+            SkinOptions opt;
+            opt.simd = level;
+            std::vector<Vec3> pos, nor;
+            skinVectors(packed, BlendKind::LinearBlend, pb.transforms, pos, &nor, opt);
+            for (std::size_t v = 0; v < nor.size(); ++v) {
+                const std::string what =
+                    std::string(simdLevelName(level)) + " scale " + std::to_string(scale) + " vertex " + std::to_string(v);
+                if (v % 7 == 0) {
+                    ASSERT_EQ(nor[v], Vec3::Zero()) << what;
+                } else {
+                    ASSERT_NEAR(nor[v].norm(), 1.0f, 1e-6f) << what;
+                }
+            }
+        }
+    }
 }
 
 TEST(KernelsMatchReference, FastLbsAgreesWithTheAssignmentsReference) {
