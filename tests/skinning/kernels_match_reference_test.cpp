@@ -153,6 +153,14 @@ TEST(KernelsMatchReference, RigBigEnoughForHugePages) {
     expectMatches(pb, BlendKind::DualQuaternion);
 }
 
+// Past the last-level cache (fast_skinning.cpp: over 32 MiB a call), LBS asks for its
+// blocks' data ahead of them (kernel_body.inl): 500,000 vertices, 40 MB with normals, 24 MB
+// without (no prefetch there), every level.
+TEST(KernelsMatchReference, LbsPastTheLastLevelCache) {
+    const Problem pb = randomProblem(500000, 4, 18);
+    expectMatches(pb, BlendKind::LinearBlend);
+}
+
 // A long chain: 300 joints, far past the permutes' 128, yet each block of neighbouring
 // vertices uses 2 to 4 of them, so LBS reads every block through its palette.
 TEST(KernelsMatchReference, LongChainThroughPalettes) {

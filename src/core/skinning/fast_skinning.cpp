@@ -138,6 +138,22 @@ void fillCorQuaternions(const std::vector<float>& table, int stride, std::size_t
         for (int r = 0; r < 4; ++r) rows[16 * j + kLbsRows + r] = table[static_cast<std::size_t>(kLbsRows + r) * stride + j];
 }
 
+// How far ahead LBS asks for its blocks' data (kernel_body.inl) when a call's data do not
+// fit in the last-level cache, and so come from memory on every call. Measured on the AMD
+// EPYC of docs/performance.md (thread CPU time, distances alternated call by call): at 1M
+// vertices (80 MB) 4 to 8 blocks ahead took 6-7% less time than none; at 13k to 100k
+// vertices, in the caches, any distance took 3-6% more, so those calls ask for nothing.
+constexpr std::size_t kPrefetchBlocks = 4;
+
+// Whether the bytes an LBS call streams, roughly (the rows, the rest and output x y z sets),
+// exceed a last-level cache: 32 MiB, one Zen core complex's L3. (sysconf's figure is no
+// guide: on the machine above it reports 384 MiB, the whole socket's, which no core sees.)
+constexpr std::size_t kLastLevelCacheBytes = std::size_t{32} << 20;
+bool outgrowsLastLevelCache(const PackedSkin& packed, bool normals) {
+    const std::size_t sets = packed.positions().size() * sizeof(float) * (normals ? 4 : 2);
+    return packed.paddedInfluences() * (sizeof(std::int32_t) + sizeof(float)) + sets > kLastLevelCacheBytes;
+}
+
 // Blocks per thread below which waking another thread costs more than it saves.
 constexpr std::size_t kBlocksPerTask = 128;
 
@@ -194,6 +210,8 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
     a.outPositions = positions.data()->data();
     a.outNormals = normals.empty() ? nullptr : normals.data()->data();
     a.vertexOfSlot = packed.permuted() ? packed.slotVertices().data() : nullptr;
+    if (blend == BlendKind::LinearBlend && outgrowsLastLevelCache(packed, !normals.empty()))
+        a.prefetchBlocks = kPrefetchBlocks;
 
     const BlockKernel kernel = kernelFor(options.simd);
     ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();

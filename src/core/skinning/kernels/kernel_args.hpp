@@ -78,6 +78,9 @@ struct KernelArgs {
     // vertex s and a block's outputs are contiguous. Every kernel writes through storeSlots
     // (kernel_body.inl).
     const std::int32_t* vertexOfSlot = nullptr;
+    // LBS: how many blocks ahead of the one it skins the kernel asks for a block's data
+    // (kernel_body.inl, prefetchLinearBlendBlock); 0: none.
+    std::size_t prefetchBlocks = 0;
 };
 
 // One instruction set's kernels: skins blocks [blockBegin, blockEnd).

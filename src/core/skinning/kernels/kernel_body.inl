@@ -49,6 +49,40 @@ inline void storeSlots(const KernelArgs& a, float* out, std::size_t firstSlot, i
     }
 }
 
+// Asks for block b's inputs (rest positions, normals, its rows or palette) and its output
+// lines (for writing) to be brought into the caches, a.prefetchBlocks blocks ahead of the one
+// being skinned, for data that do not stay in the last-level cache between calls
+// (fast_skinning.cpp decides). A block's 16 x y z rows are 192 bytes: 3 cache lines, or 4
+// where the array is not 64-byte aligned (so the last byte is asked for too). Always inlined:
+// a prefetch has no visible effect, so GCC deletes a call to a function that only prefetches.
+[[gnu::always_inline]] inline void prefetchRange(const void* p, std::size_t bytes) {
+    const char* c = static_cast<const char*>(p);
+    for (std::size_t i = 0; i < bytes; i += 64) __builtin_prefetch(c + i, 0, 3);
+    __builtin_prefetch(c + bytes - 1, 0, 3);
+}
+[[gnu::always_inline]] inline void prefetchRangeForWrite(void* p, std::size_t bytes) {
+    char* c = static_cast<char*>(p);
+    for (std::size_t i = 0; i < bytes; i += 64) __builtin_prefetch(c + i, 1, 3);
+    __builtin_prefetch(c + bytes - 1, 1, 3);
+}
+[[gnu::always_inline]] inline void prefetchLinearBlendBlock(const KernelArgs& a, std::size_t b) {
+    constexpr std::size_t rowBytes = kBlock * sizeof(float);
+    prefetchRange(a.bindPositions + b * 3 * kBlock, 3 * rowBytes);
+    if (a.bindNormals) prefetchRange(a.bindNormals + b * 3 * kBlock, 3 * rowBytes);
+    const std::size_t p0 = a.paletteRow ? a.paletteRow[b] : 0, p1 = a.paletteRow ? a.paletteRow[b + 1] : 0;
+    if (p0 != p1) {
+        prefetchRange(a.paletteWeights + p0 * kBlock, (p1 - p0) * rowBytes);
+    } else {
+        const std::size_t r0 = a.blockRow[b], r1 = a.blockRow[b + 1];
+        prefetchRange(a.joints + r0 * kBlock, (r1 - r0) * rowBytes);
+        prefetchRange(a.weights + r0 * kBlock, (r1 - r0) * rowBytes);
+    }
+    if (!a.vertexOfSlot) {
+        prefetchRangeForWrite(a.outPositions + b * 3 * kBlock, 3 * rowBytes);
+        if (a.outNormals) prefetchRangeForWrite(a.outNormals + b * 3 * kBlock, 3 * rowBytes);
+    }
+}
+
 // LBS: blend the 3x4 matrices, then transform the bind position (and the normal by the
 // blended linear part, renormalized).
 template <class S, class F, bool kNormals>
@@ -56,7 +90,9 @@ void linearBlendBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;
     const float* table = a.table;
     const std::size_t stride = static_cast<std::size_t>(a.tableStride);
+    const std::size_t blocks = (a.vertexCount + kBlock - 1) / kBlock;
     for (std::size_t b = b0; b < b1; ++b) {
+        if (a.prefetchBlocks && b + a.prefetchBlocks < blocks) prefetchLinearBlendBlock(a, b + a.prefetchBlocks);
         const std::size_t r0 = a.blockRow[b], r1 = a.blockRow[b + 1];
         const std::size_t p0 = a.paletteRow ? a.paletteRow[b] : 0, p1 = a.paletteRow ? a.paletteRow[b + 1] : 0;
         const std::size_t firstVertex = b * kBlock;
