@@ -5,9 +5,10 @@
 // With transparent huge pages in "madvise" mode (a common default) the heap is mapped in
 // 4 KiB pages: a 1M-vertex skin's ~80 MB is some 20,000 of them, a TLB miss every 4 KiB of
 // each of the kernel's seven streams, and the hardware prefetchers stop at every 4 KiB
-// boundary. Measured on the 2-core AMD EPYC of docs/performance.md (busy; thread CPU time,
-// alternating runs): LBS at 1M vertices took 3% less time with its arrays in 2 MiB pages
-// while the memory was quiet, 13% less while other processes loaded it.
+// boundary. Measured on the 2-core AMD EPYC of docs/performance.md, busy, in alternating
+// runs: LBS at 1M vertices on 2 threads 15-20% faster with its arrays in 2 MiB pages (`bench
+// skin`); on 1 thread 3-13% less thread CPU time, though `bench skin`'s wall clock did not
+// show it (to be measured again on a quiet machine).
 //
 // The advice must come before the memory is first written (a page already mapped stays
 // small), so reserve() first, advise, then fill. Only the whole 2 MiB pages inside the
