@@ -92,6 +92,50 @@ TEST(FoldedDeltaMush, MatchesTheReferenceOnEveryInstructionSetAndThreadCount) {
         }
 }
 
+// A tube whose rings are 128 vertices round: most vertex blocks are runs of a ring (all but
+// the two a ring that wrap round), whose points the frames read and write as runs, and its
+// vertex order follows the surface, so apply interleaves the blend and the frames band by
+// band (with several threads, each part's first blocks after the others). The rest pose
+// goes first, so that smoothed positions left from it in the reused buffers would show if
+// a band were read before its blend.
+TEST(FoldedDeltaMush, RunsAndBandsMatchTheReferenceOnEveryInstructionSetAndThreadCount) {
+    TubeRigSpec spec;
+    spec.joints = 6;
+    spec.influences = 3;
+    spec.rings = 80;
+    spec.sides = 128;
+    const CharacterPtr c = makeTubeRig(spec);
+    const auto mush = deltaMush(*c);
+    const FoldedDeltaMush folded(mush, c->mesh, c->weights);
+    ASSERT_GT(folded.runBlockShare(), 0.5);
+    ASSERT_TRUE(folded.banded());
+    const AffineList rest(c->skeleton.size(), Affine::Identity()), m = bentTransforms(*c);
+    std::vector<Vec3> lbs, ref, refN;
+    skinCharacter(method("lbs"), *c, m, lbs);
+    ref.resize(lbs.size());
+    refN.resize(lbs.size());
+    mush->apply(lbs, ref, refN, {}, {});
+    const double diagonal = 2.0 * boundsOf(c->mesh.positions).radius();
+    ThreadPool pool(3);
+    for (SimdLevel simd : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512})
+        for (int threads : {1, 2, 3}) {
+            SkinOptions options;
+            options.simd = simd;
+            options.pool = &pool;
+            options.maxThreads = threads;
+            std::vector<Vec3> p(lbs.size()), n(lbs.size());
+            folded.apply(rest, p, n, {}, options);
+            folded.apply(m, p, n, {}, options);
+            double position = 0, normal = 0;
+            for (std::size_t v = 0; v < p.size(); ++v) {
+                position = std::max(position, double((p[v] - ref[v]).norm()) / diagonal);
+                normal = std::max(normal, double(std::acos(std::clamp(n[v].dot(refN[v]), -1.0f, 1.0f))));
+            }
+            EXPECT_LE(position, 1.5e-5) << simdLevelName(simd) << " " << threads;
+            EXPECT_LE(normal, 2e-3) << simdLevelName(simd) << " " << threads;
+        }
+}
+
 TEST(FoldedDeltaMush, WithoutPruningItIsTheReferenceToFloatRounding) {
     const CharacterPtr c = tube();
     const AffineList m = bentTransforms(*c);

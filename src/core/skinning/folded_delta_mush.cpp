@@ -17,14 +17,90 @@ namespace {
 
 constexpr int kLanes = 16;  // one AVX-512 register of floats; AVX2 and SSE take a block in steps
 constexpr std::size_t kBlocksPerTask = 256;  // 4096 vertices: below that another thread costs more than it saves
+// Blocks are sorted (by entry count, by chain length) only within windows of this many
+// vertices, which keeps the mesh's order: the gathers stay near each other, and the blend
+// of a window's welded vertices is its own blocks, kWindowBlocks of them.
+constexpr std::size_t kSortWindow = 64 * kLanes;
+constexpr std::size_t kWindowBlocks = kSortWindow / kLanes;
+// Banded apply when few vertex blocks (one in kFarBlocksPerBlock, as a tube's cap centers
+// or the last block's padding, which reads vertex 0) read further than this from the blend's
+// front: 4096 smoothed positions, 64 KiB, well within a core's L2 with the streams passing
+// through. (Any order gives the right result; this is about speed: with several threads,
+// the blocks that read far back run after the parts, on one.)
+constexpr std::size_t kBandedSpan = 4 * kWindowBlocks;
+constexpr std::size_t kFarBlocksPerBlock = 64;
+// The blend runs ahead of the frames by at least this many blocks at a time (8192 vertices,
+// 128 KiB of smoothed positions): long enough runs of each stage for the prefetchers.
+constexpr std::size_t kBandStep = 8 * kWindowBlocks;
 
 std::size_t blocksOf(std::size_t count) { return (count + kLanes - 1) / kLanes; }
 
-void parallelBlocks(const SkinOptions& options, std::size_t blocks, const std::function<void(std::size_t, std::size_t)>& body) {
-    ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
+using BlockRange = std::function<void(std::size_t, std::size_t)>;
+
+int threadsFor(const SkinOptions& options, std::size_t blocks) {
+    const ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
     const int threads = options.maxThreads > 0 ? std::min(options.maxThreads, pool.threadCount()) : pool.threadCount();
-    if (threads <= 1 || blocks < 2 * kBlocksPerTask) return body(0, blocks);
+    return blocks < 2 * kBlocksPerTask ? 1 : threads;
+}
+
+void parallelBlocks(const SkinOptions& options, std::size_t blocks, const BlockRange& body) {
+    const int threads = threadsFor(options, blocks);
+    if (threads <= 1) return body(0, blocks);
+    ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
     pool.parallelFor(blocks, std::max(kBlocksPerTask, (blocks + threads - 1) / threads), body);
+}
+
+// Which blend blocks each vertex block reads (FoldedDeltaMush::blendLowest_, blendNeeded_,
+// blendFar_).
+struct Bands {
+    std::span<const std::uint32_t> lowest, needed;
+    std::span<const std::uint8_t> far;
+    std::size_t blendBlocks;
+};
+
+// The blend and the frames interleaved, band by band: each part of the vertex blocks (one
+// a thread) blends the bands its blocks read just before they read them, so that the
+// smoothed positions go from the blend to the frames through the cache, not memory. A
+// part's first few blocks read the band before its own, the previous part's, and a few
+// blocks read far from their own (FoldedDeltaMush::blendFar_): they run after all parts
+// are done.
+void runBanded(const SkinOptions& options, const Bands& bands, const BlockRange& blend, const BlockRange& frames) {
+    const std::size_t frameBlocks = bands.lowest.size();
+    const int parts = std::max(1, threadsFor(options, frameBlocks));
+    auto frameStart = [&](int p) { return frameBlocks * std::size_t(p) / std::size_t(parts); };
+    auto blendStart = [&](int p) -> std::size_t {
+        return p == 0 ? 0 : p == parts ? bands.blendBlocks : bands.needed[frameStart(p) - 1];
+    };
+    auto deferred = [&](std::size_t f, std::size_t b0) { return bands.far[f] || bands.lowest[f] < b0; };
+    auto part = [&](int p) {
+        const std::size_t b0 = blendStart(p), b1 = blendStart(p + 1), f1 = frameStart(p + 1);
+        std::size_t done = b0;
+        for (std::size_t f = frameStart(p); f < f1;) {
+            if (deferred(f, b0)) {
+                ++f;
+                continue;
+            }
+            if (bands.needed[f] > done) {
+                const std::size_t next = std::min(b1, std::max<std::size_t>(bands.needed[f], done + kBandStep));
+                blend(done, next);
+                done = next;
+            }
+            std::size_t e = f + 1;
+            while (e < f1 && bands.needed[e] <= done && !deferred(e, b0)) ++e;
+            frames(f, e);
+            f = e;
+        }
+        if (done < b1) blend(done, b1);
+    };
+    if (parts == 1) {
+        part(0);
+    } else {
+        ThreadPool& pool = options.pool ? *options.pool : ThreadPool::shared();
+        pool.run(parts, part);
+    }
+    for (int p = 0; p < parts; ++p)
+        for (std::size_t f = frameStart(p); f < frameStart(p + 1); ++f)
+            if (deferred(f, blendStart(p))) frames(f, f + 1);
 }
 
 // What the per-frame loops read and write, as plain pointers (the SIMD bodies below are
@@ -33,6 +109,7 @@ struct FrameArgs {
     // blend
     const std::uint32_t* blendRow;
     const std::int32_t* blendVertex;  // the welded vertex of each lane (padding: a spare slot)
+    const std::uint8_t* blendRun;     // per block: 1 where its lanes are 16 consecutive welded vertices
     const std::int32_t* blendJoint;
     const float *ux, *uy, *uz, *uw;
     const float* table;  // 12 rows of `joints` entries: the linear part column by column, then the translation
@@ -43,6 +120,7 @@ struct FrameArgs {
     const std::int32_t* slotVertex;  // the vertex each lane writes
     const std::uint32_t* ringRow;
     const std::int32_t* ring;  // each lane's fan as chains of welded neighbors (FoldedDeltaMush::ring_)
+    const std::uint8_t* runBlock;  // per block: its lanes' points are runs (FoldedDeltaMush::runBlock_)
     const float *dx, *dy, *dz, *mx, *my, *mz;
     std::size_t vertexCount;
     float* outPositions;  // x y z per vertex
@@ -80,11 +158,23 @@ __attribute__((always_inline)) inline void blendBlock(const FrameArgs& a, std::s
 using Row4 = float __attribute__((vector_size(16)));
 using Row8 = float __attribute__((vector_size(32)));
 
-__attribute__((always_inline)) inline void loadPointsTransposed(const float* s, const std::int32_t* index, float* x, float* y,
-                                                                float* z) {
+// Where lane l's point is: gathered through an index a lane, or the l-th of a run of
+// consecutive points, whose addresses need no index loads.
+struct GatheredPoints {
+    const float* s;
+    const std::int32_t* index;
+    __attribute__((always_inline)) const float* operator()(int l) const { return s + 4 * std::size_t(index[l]); }
+};
+struct RunOfPoints {
+    const float* first;
+    __attribute__((always_inline)) const float* operator()(int l) const { return first + 4 * l; }
+};
+
+template <class PointAt>
+__attribute__((always_inline)) inline void loadPointsTransposed(PointAt at, float* x, float* y, float* z) {
     for (int h = 0; h < kLanes; h += 8) {
         Row4 p[8];
-        for (int l = 0; l < 8; ++l) std::memcpy(&p[l], s + 4 * std::size_t(index[h + l]), sizeof p[l]);
+        for (int l = 0; l < 8; ++l) std::memcpy(&p[l], at(h + l), sizeof p[l]);
         // r_k: lanes k and k + 4, x y z spare each; then the 4x4 transpose in each half.
         const Row8 r0 = __builtin_shufflevector(p[0], p[4], 0, 1, 2, 3, 4, 5, 6, 7);
         const Row8 r1 = __builtin_shufflevector(p[1], p[5], 0, 1, 2, 3, 4, 5, 6, 7);
@@ -103,10 +193,13 @@ __attribute__((always_inline)) inline void loadPointsTransposed(const float* s, 
     }
 }
 
+// `run`: index[l] is index[0] + l (only read where kVectorLoads).
 template <bool kVectorLoads>
-__attribute__((always_inline)) inline void loadPoints(const float* s, const std::int32_t* index, float* x, float* y, float* z) {
+__attribute__((always_inline)) inline void loadPoints(const float* s, const std::int32_t* index, bool run, float* x, float* y,
+                                                      float* z) {
     if constexpr (kVectorLoads) {
-        loadPointsTransposed(s, index, x, y, z);
+        if (run) loadPointsTransposed(RunOfPoints{s + 4 * std::size_t(index[0])}, x, y, z);
+        else loadPointsTransposed(GatheredPoints{s, index}, x, y, z);
     } else {
         for (int l = 0; l < kLanes; ++l) {
             const float* p = s + 4 * std::size_t(index[l]);
@@ -147,15 +240,16 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
     float gx[kLanes], gy[kLanes], gz[kLanes];
     const std::size_t o = b * kLanes;
     const std::uint32_t r0 = a.ringRow[b], r1 = a.ringRow[b + 1];
-    loadPoints<kVectorLoads>(a.s, a.vertexWelded + o, sx, sy, sz);
-    loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r0) * kLanes, e0, e1, e2);
+    const bool run = a.runBlock[b];
+    loadPoints<kVectorLoads>(a.s, a.vertexWelded + o, run, sx, sy, sz);
+    loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r0) * kLanes, run, e0, e1, e2);
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
         e0[l] -= sx[l], e1[l] -= sy[l], e2[l] -= sz[l];
         cx[l] = e0[l], cy[l] = e1[l], cz[l] = e2[l];
     }
     for (std::uint32_t r = r0 + 1; r < r1; ++r) {
-        loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r) * kLanes, gx, gy, gz);
+        loadPoints<kVectorLoads>(a.s, a.ring + std::size_t(r) * kLanes, run, gx, gy, gz);
 #pragma omp simd
         for (int l = 0; l < kLanes; ++l) {
             const float qx = gx[l] - sx[l], qy = gy[l] - sy[l], qz = gz[l] - sz[l];
@@ -202,8 +296,12 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
         qz[l] = m0 * t2 + m1 * b2 + m2 * n2;
         ok[l] = okNormal & okTangent;
     }
+    // One test a block, not one a lane (a reduction in the loop above made GCC leave it
+    // half as wide and not unrolled).
+    int failed = 0;
+    for (int l = 0; l < kLanes; ++l) failed |= !ok[l];
     const int lanes = static_cast<int>(std::min<std::size_t>(kLanes, a.vertexCount - o));
-    for (int l = 0; l < lanes; ++l) {
+    for (int l = 0; failed && l < lanes; ++l) {
         if (!ok[l]) {
             Vec3 t, bt, n;
             frameFallback(a, o + l, a.ring[std::size_t(r0) * kLanes + l], Vec3(nx[l], ny[l], nz[l]), t, bt, n);
@@ -211,6 +309,18 @@ __attribute__((always_inline)) inline void frameBlock(const FrameArgs& a, std::s
             const Vec3 q = a.mx[o + l] * t + a.my[o + l] * bt + a.mz[o + l] * n;
             px[l] = p.x(), py[l] = p.y(), pz[l] = p.z(), qx[l] = q.x(), qy[l] = q.y(), qz[l] = q.z();
         }
+    }
+    if (run) {  // 16 consecutive vertices: x y z of each, one after the other, in vector stores
+        float* out = a.outPositions + 3 * std::size_t(a.slotVertex[o]);
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) out[3 * l] = px[l], out[3 * l + 1] = py[l], out[3 * l + 2] = pz[l];
+        if (!a.outNormals) return;
+        float* on = a.outNormals + 3 * std::size_t(a.slotVertex[o]);
+#pragma omp simd
+        for (int l = 0; l < kLanes; ++l) on[3 * l] = qx[l], on[3 * l + 1] = qy[l], on[3 * l + 2] = qz[l];
+        return;
+    }
+    for (int l = 0; l < lanes; ++l) {
         const std::size_t v = std::size_t(a.slotVertex[o + l]);
         float* out = a.outPositions + 3 * v;
         out[0] = px[l], out[1] = py[l], out[2] = pz[l];
@@ -244,6 +354,16 @@ __attribute__((target("arch=x86-64-v3,tune=skylake"))) void runStageAvx2(Stage s
 }
 void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b1) { runStage<false>(s, a, b0, b1); }
 
+// Lanes 4k to 4k + 3 of x, y and z as 4 rows of smoothed positions (x y z and a spare,
+// which takes z again: nothing reads it): two 2-source permutes.
+template <int k>
+__attribute__((target("arch=x86-64-v4"), always_inline)) inline __m512 interleavedRows(__m512 x, __m512 y, __m512 z) {
+    constexpr int p = 4 * k;
+    const __m512 xy = __builtin_shufflevector(x, y, p, 16 + p, 0, 0, p + 1, 17 + p, 0, 0, p + 2, 18 + p, 0, 0, p + 3, 19 + p, 0, 0);
+    return __builtin_shufflevector(xy, z, 0, 1, 16 + p, 16 + p, 4, 5, 17 + p, 17 + p, 8, 9, 18 + p, 18 + p, 12, 13, 19 + p,
+                                   19 + p);
+}
+
 // The blend on AVX-512 when the joints fit one 32-entry table row: each of the 12 rows
 // lives in two registers for the whole call, and a lane's entry is a register permute by
 // its joint index instead of a gather from memory (the LBS kernel's trick; its own code is
@@ -265,9 +385,17 @@ __attribute__((target("arch=x86-64-v4"))) void blendPermute32(const FrameArgs& a
             y = _mm512_fmadd_ps(m[1], px, _mm512_fmadd_ps(m[4], py, _mm512_fmadd_ps(m[7], pz, _mm512_fmadd_ps(m[10], pw, y))));
             z = _mm512_fmadd_ps(m[2], px, _mm512_fmadd_ps(m[5], py, _mm512_fmadd_ps(m[8], pz, _mm512_fmadd_ps(m[11], pw, z))));
         }
+        const std::size_t o = b * kLanes;
+        if (a.blendRun[b]) {  // 16 consecutive welded vertices: their rows in 4 vector stores
+            float* out = a.s + 4 * std::size_t(a.blendVertex[o]);
+            _mm512_storeu_ps(out, interleavedRows<0>(x, y, z));
+            _mm512_storeu_ps(out + 16, interleavedRows<1>(x, y, z));
+            _mm512_storeu_ps(out + 32, interleavedRows<2>(x, y, z));
+            _mm512_storeu_ps(out + 48, interleavedRows<3>(x, y, z));
+            continue;
+        }
         alignas(64) float xs[kLanes], ys[kLanes], zs[kLanes];
         _mm512_store_ps(xs, x), _mm512_store_ps(ys, y), _mm512_store_ps(zs, z);
-        const std::size_t o = b * kLanes;
         for (int l = 0; l < kLanes; ++l) {
             const int w = a.blendVertex[o + l];
             a.s[4 * w] = xs[l], a.s[4 * w + 1] = ys[l], a.s[4 * w + 2] = zs[l];
@@ -333,6 +461,13 @@ std::vector<std::int32_t> fanChains(std::int32_t self, std::int32_t first, std::
     if (out.size() > 1 && out.back() == out.front() && out.front() != self) out.pop_back();
     else if (out.back() != self) out.push_back(self);
     return out;
+}
+
+// Whether 16 lanes' indices are consecutive.
+bool isRun(const std::int32_t* lane) {
+    for (int l = 1; l < kLanes; ++l)
+        if (lane[l] != lane[0] + l) return false;
+    return true;
 }
 
 // One entry of u: a joint and its 4-vector (double while it is built).
@@ -446,11 +581,13 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
         }
         row = std::move(kept);
     }
-    // Blocks of vertices with as many entries, so that a block pads little: the vertices in
-    // order of their entry count, each lane writing its own vertex's result.
+    // Blocks of vertices with as many entries, so that a block pads little: the vertices of
+    // each window in order of their entry count, each lane writing its own vertex's result.
     std::vector<std::int32_t> order(wn);
     for (std::size_t w = 0; w < wn; ++w) order[w] = static_cast<std::int32_t>(w);
-    std::stable_sort(order.begin(), order.end(), [&](std::int32_t p, std::int32_t q) { return rows[p].size() > rows[q].size(); });
+    for (std::size_t w0 = 0; w0 < wn; w0 += kSortWindow)
+        std::stable_sort(order.begin() + w0, order.begin() + std::min(wn, w0 + kSortWindow),
+                         [&](std::int32_t p, std::int32_t q) { return rows[p].size() > rows[q].size(); });
     const std::size_t weldedBlocks = blocksOf(wn);
     smoothedSize_ = blocksOf(wn + 1) * kLanes;  // room for the spare slot that padding lanes write
     blendVertex_.assign(weldedBlocks * kLanes, static_cast<std::int32_t>(wn));
@@ -473,6 +610,9 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
             }
         }
     }
+
+    blendRun_.assign(weldedBlocks, 0);
+    for (std::size_t b = 0; b < weldedBlocks; ++b) blendRun_[b] = isRun(&blendVertex_[b * kLanes]);
 
     // The smoothed rest mesh as the blend itself computes it (identity transforms), so that
     // the rest pose gives the rest mesh back to float rounding of the rest positions, not
@@ -509,10 +649,8 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
                               std::move(pairs));
     }
 
-    // Vertices in slots: within each window of kSortWindow, sorted by chain length, so that
-    // a block's ring rows pad little while the gathers stay near each other (the window
-    // keeps the mesh's locality). Per slot: its vertex, welded vertex, chains, delta, normal.
-    constexpr std::size_t kSortWindow = 64 * kLanes;
+    // Vertices in slots: within each window, sorted by chain length, so that a block's ring
+    // rows pad little. Per slot: its vertex, welded vertex, chains, delta, normal.
     auto fanSize = [&](std::size_t v) { return static_cast<std::uint32_t>(chains[d.welded_[v]].size()); };
     const std::size_t vertexBlocks = blocksOf(n), paddedVertices = vertexBlocks * kLanes;
     slotVertex_.assign(paddedVertices, 0);
@@ -550,6 +688,41 @@ FoldedDeltaMush::FoldedDeltaMush(std::shared_ptr<const DeltaMush> mush, const Me
                 ring_[(first + r) * kLanes + (s - b * kLanes)] = chain[std::min(r, chain.size() - 1)];
         }
     }
+    runBlock_.assign(vertexBlocks, 0);
+    for (std::size_t b = 0; b < vertexBlocks; ++b) {
+        bool run = (b + 1) * kLanes <= n && isRun(&slotVertex_[b * kLanes]) && isRun(&vertexWelded_[b * kLanes]);
+        for (std::uint32_t r = ringRow_[b]; run && r < ringRow_[b + 1]; ++r) run = isRun(&ring_[std::size_t(r) * kLanes]);
+        runBlock_[b] = run;
+    }
+
+    // The blend blocks each vertex block reads (its welded vertices' windows), for the
+    // banded apply.
+    const std::size_t blendBlocks = blendRow_.size() - 1;
+    blendLowest_.assign(vertexBlocks, 0);
+    blendNeeded_.assign(vertexBlocks, 0);
+    blendFar_.assign(vertexBlocks, 0);
+    std::size_t needed = 0, farBlocks = 0;
+    for (std::size_t b = 0; b < vertexBlocks; ++b) {
+        std::size_t lo = wn, hi = 0;
+        auto read = [&](const std::int32_t* lane) {
+            for (int l = 0; l < kLanes; ++l) lo = std::min<std::size_t>(lo, lane[l]), hi = std::max<std::size_t>(hi, lane[l]);
+        };
+        read(&vertexWelded_[b * kLanes]);
+        for (std::uint32_t r = ringRow_[b]; r < ringRow_[b + 1]; ++r) read(&ring_[std::size_t(r) * kLanes]);
+        blendLowest_[b] = static_cast<std::uint32_t>(lo / kSortWindow * kWindowBlocks);
+        const std::size_t highest = std::min(blendBlocks, (hi / kSortWindow + 1) * kWindowBlocks);
+        blendFar_[b] = highest - blendLowest_[b] > kBandedSpan;
+        farBlocks += blendFar_[b];
+        if (!blendFar_[b]) needed = std::max(needed, highest);
+        blendNeeded_[b] = static_cast<std::uint32_t>(needed);
+    }
+    banded_ = farBlocks <= vertexBlocks / kFarBlocksPerBlock;
+}
+
+double FoldedDeltaMush::runBlockShare() const {
+    std::size_t runs = 0;
+    for (std::uint8_t r : runBlock_) runs += r;
+    return runBlock_.empty() ? 0.0 : double(runs) / double(runBlock_.size());
 }
 
 double FoldedDeltaMush::meanEntries() const {
@@ -588,6 +761,7 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     FrameArgs a{};
     a.blendRow = blendRow_.data();
     a.blendVertex = blendVertex_.data();
+    a.blendRun = blendRun_.data();
     a.blendJoint = blendJoint_.data();
     a.ux = ux_.data(), a.uy = uy_.data(), a.uz = uz_.data(), a.uw = uw_.data();
     a.table = table.data();
@@ -595,7 +769,7 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
     a.s = smoothed.data();
     a.vertexWelded = vertexWelded_.data();
     a.slotVertex = slotVertex_.data();
-    a.ringRow = ringRow_.data(), a.ring = ring_.data();
+    a.ringRow = ringRow_.data(), a.ring = ring_.data(), a.runBlock = runBlock_.data();
     a.dx = dx_.data(), a.dy = dy_.data(), a.dz = dz_.data();
     a.mx = nx_.data(), a.my = ny_.data(), a.mz = nz_.data();
     a.vertexCount = n;
@@ -620,17 +794,18 @@ void FoldedDeltaMush::apply(std::span<const Affine> m, std::span<Vec3> positions
 
     static_assert(sizeof(Vec3) == 3 * sizeof(float), "outputs are written as packed x y z");
     const StageFn run = stageFor(options.simd);
+    thread_local std::vector<float> table32Buffer;
+    std::vector<float>& table32 = table32Buffer;
+    BlockRange blend = [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); };
     if (run == runStageAvx512 && J <= 32) {
-        thread_local std::vector<float> table32Buffer;
-        std::vector<float>& table32 = table32Buffer;
         table32.assign(12 * 32, 0.0f);
         for (int e = 0; e < 12; ++e) std::copy_n(table.begin() + e * std::size_t(J), J, table32.begin() + 32 * e);
-        parallelBlocks(options, blocksOf(weldedCount_),
-                       [&](std::size_t b0, std::size_t b1) { blendPermute32(a, table32.data(), b0, b1); });
-    } else {
-        parallelBlocks(options, blocksOf(weldedCount_), [&](std::size_t b0, std::size_t b1) { run(Stage::Blend, a, b0, b1); });
+        blend = [&](std::size_t b0, std::size_t b1) { blendPermute32(a, table32.data(), b0, b1); };
     }
-    parallelBlocks(options, blocksOf(n), [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); });
+    const BlockRange frames = [&](std::size_t b0, std::size_t b1) { run(Stage::Frames, a, b0, b1); };
+    if (banded_) return runBanded(options, {blendLowest_, blendNeeded_, blendFar_, blendRow_.size() - 1}, blend, frames);
+    parallelBlocks(options, blocksOf(weldedCount_), blend);
+    parallelBlocks(options, blocksOf(n), frames);
 }
 
 std::shared_ptr<const FoldedDeltaMush> foldedDeltaMush(const Character& c) {

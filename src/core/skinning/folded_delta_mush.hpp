@@ -50,6 +50,10 @@ public:
     int vertexCount() const { return static_cast<int>(vertexWelded_.size()); }
     // The blend's entries per welded vertex, on average (LBS's influences, after smoothing).
     double meanEntries() const;
+    // The share of vertex blocks whose points are runs (runBlock_).
+    double runBlockShare() const;
+    // Whether apply interleaves the blend and the frames band by band (banded_).
+    bool banded() const { return banded_; }
 
     // Delta mush of the rest mesh under `skinTransforms` (M_j, one per joint at least):
     // DeltaMush::apply(LBS(skinTransforms)) without the passes. restOffsets as there.
@@ -65,6 +69,7 @@ private:
     // lane l of row r at r * 16 + l; padding has weight 0.
     std::vector<std::uint32_t> blendRow_;
     std::vector<std::int32_t> blendVertex_;
+    std::vector<std::uint8_t> blendRun_;  // per block: 1 where its lanes are 16 consecutive welded vertices
     std::size_t smoothedSize_ = 0;  // entries of each smoothed coordinate array (welded vertices, a spare, padding)
     std::vector<std::int32_t> blendJoint_;
     std::vector<float> ux_, uy_, uz_, uw_;
@@ -76,6 +81,20 @@ private:
     std::vector<std::int32_t> slotVertex_, vertexWelded_;
     std::vector<std::uint32_t> ringRow_;
     std::vector<std::int32_t> ring_;
+    // Per vertex block: 1 where its slots are 16 consecutive vertices, of 16 consecutive
+    // welded vertices, and each of its ring rows is 16 consecutive welded vertices (a regular
+    // grid's rows, as a tube's): the frames read their points as runs and write theirs in
+    // vector stores.
+    std::vector<std::uint8_t> runBlock_;
+    // Per vertex block: the first blend block it reads; how many blend blocks must be done
+    // before it and every block before it can run; whether it reads far (across more than a
+    // few windows: it runs after all the blend, and counts in no one's needs). banded_: few
+    // blocks read far, as on a mesh whose vertex order follows its surface; apply then
+    // blends band by band just ahead of the frames, which read the smoothed positions while
+    // they are still in cache.
+    std::vector<std::uint32_t> blendLowest_, blendNeeded_;
+    std::vector<std::uint8_t> blendFar_;
+    bool banded_ = false;
     std::vector<float> dx_, dy_, dz_, nx_, ny_, nz_;
     std::vector<DeltaMush::Frame> restFrames_;  // per welded vertex, of the smoothed rest mesh as the blend gives it
 };
