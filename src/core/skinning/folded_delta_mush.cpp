@@ -359,7 +359,8 @@ void runStageBaseline(Stage s, const FrameArgs& a, std::size_t b0, std::size_t b
 template <int k>
 __attribute__((target("arch=x86-64-v4"), always_inline)) inline __m512 interleavedRows(__m512 x, __m512 y, __m512 z) {
     constexpr int p = 4 * k;
-    const __m512 xy = __builtin_shufflevector(x, y, p, 16 + p, 0, 0, p + 1, 17 + p, 0, 0, p + 2, 18 + p, 0, 0, p + 3, 19 + p, 0, 0);
+    const __m512 xy =
+        __builtin_shufflevector(x, y, p, 16 + p, 0, 0, p + 1, 17 + p, 0, 0, p + 2, 18 + p, 0, 0, p + 3, 19 + p, 0, 0);
     return __builtin_shufflevector(xy, z, 0, 1, 16 + p, 16 + p, 4, 5, 17 + p, 17 + p, 8, 9, 18 + p, 18 + p, 12, 13, 19 + p,
                                    19 + p);
 }
