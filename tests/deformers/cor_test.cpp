@@ -156,26 +156,32 @@ void expectKernelMatches(const std::string& name, const std::vector<Vec3>& p, co
     const PackedSkin packed(p, n, w);
     std::vector<float> packedCenters;
     packed.packPositions(centers, packedCenters);
+    // The hemisphere test over the pairs that share a vertex, and over every pair.
+    const std::vector<std::int32_t> shared = sharedJointPairs(w);
     ThreadPool pool(3);
     for (SimdLevel level : {SimdLevel::Sse2, SimdLevel::Avx2, SimdLevel::Avx512}) {
         if (!simdLevelSupported(level)) continue;
-        for (int threads : {1, 3}) {
-            SkinOptions opt;
-            opt.pool = &pool;
-            opt.maxThreads = threads;
-            opt.simd = level;
-            std::vector<Vec3> pos(p.size()), nor(p.size()), posOnly(p.size());
-            skinPacked(packed, BlendKind::CenterOfRotation, m, pos, nor, opt, {}, packedCenters);
-            skinPacked(packed, BlendKind::CenterOfRotation, m, posOnly, {}, opt, {}, packedCenters);
-            double worst = 0, worstNormal = 0;
-            for (std::size_t v = 0; v < p.size(); ++v) {
-                worst = std::max({worst, (pos[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff(),
-                                  (posOnly[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff()});
-                worstNormal = std::max(worstNormal, (nor[v].cast<double>() - refN[v]).cwiseAbs().maxCoeff());
+        for (int threads : {1, 3})
+            for (const bool withPairs : {true, false}) {
+                SkinOptions opt;
+                opt.pool = &pool;
+                opt.maxThreads = threads;
+                opt.simd = level;
+                const std::span<const std::int32_t> pairs = withPairs ? std::span<const std::int32_t>(shared) : std::span<const std::int32_t>();
+                std::vector<Vec3> pos(p.size()), nor(p.size()), posOnly(p.size());
+                skinPacked(packed, BlendKind::CenterOfRotation, m, pos, nor, opt, {}, packedCenters, pairs);
+                skinPacked(packed, BlendKind::CenterOfRotation, m, posOnly, {}, opt, {}, packedCenters, pairs);
+                double worst = 0, worstNormal = 0;
+                for (std::size_t v = 0; v < p.size(); ++v) {
+                    worst = std::max({worst, (pos[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff(),
+                                      (posOnly[v].cast<double>() - refP[v]).cwiseAbs().maxCoeff()});
+                    worstNormal = std::max(worstNormal, (nor[v].cast<double>() - refN[v]).cwiseAbs().maxCoeff());
+                }
+                const std::string how = std::string(simdLevelName(level)) + " " + std::to_string(threads) + " threads" +
+                                        (withPairs ? ", shared pairs" : ", every pair");
+                EXPECT_LE(worst, 1e-5) << name << " " << how;
+                EXPECT_LE(worstNormal, 1e-5) << name << " " << how << " normals";
             }
-            EXPECT_LE(worst, 1e-5) << name << " " << simdLevelName(level) << " " << threads << " threads";
-            EXPECT_LE(worstNormal, 1e-5) << name << " " << simdLevelName(level) << " normals";
-        }
     }
 }
 
@@ -293,6 +299,47 @@ TEST(CorKernel, MatchesTheReferenceWhetherOrNotAWeightFlips) {
         m[2].linear() = (Eigen::AngleAxisf(3.5f, Vec3(0.6f, 0.0f, 0.8f)) * Quat(m[2].linear())).toRotationMatrix();
         expectKernelMatches("a joint 200 degrees on, J" + std::to_string(joints), rig.positions, rig.normals, centers, rig.weights, m);
     }
+}
+
+TEST(CorKernel, SharedJointPairsAreListedBreadthFirst) {
+    // Rows {0 1}, {1 2 4}, {3} (alone), {5 6}, and a zero weight that shares nothing.
+    SkinWeights w;
+    w.addRow({{0, 0.5f}, {1, 0.5f}});
+    w.addRow({{1, 0.4f}, {2, 0.3f}, {4, 0.3f}});
+    w.addRow({{3, 1.0f}});
+    w.addRow({{5, 0.5f}, {6, 0.5f}});
+    w.addRow({{6, 1.0f}, {0, 0.0f}});
+    // From 0: (0 1); from 1: (1 2) (1 4); from 2: (2 4); then 5's group.
+    EXPECT_EQ(sharedJointPairs(w), (std::vector<std::int32_t>{0, 1, 1, 2, 1, 4, 2, 4, 5, 6}));
+}
+
+// A tube along a chain whose joint j turns by `step` radians times j about the tube's axis
+// (world rotations: the quaternions of joints far apart point into opposite hemispheres).
+void expectChainMatches(const std::string& name, float step) {
+    TubeRigSpec spec;
+    spec.joints = 12;
+    spec.influences = 3;
+    spec.rings = 60;
+    spec.sides = 8;
+    const CharacterPtr c = makeTubeRig(spec);
+    Pose pose = Pose::rest(c->skeleton);
+    for (int j = 1; j < c->skeleton.size(); ++j) setJointEuler(c->skeleton, pose, j, Vec3(step, 0.05f, 0.0f));
+    AffineList world, m;
+    forwardKinematics(c->skeleton, pose, world);
+    skinningTransforms(world, c->inverseBinds, m);
+    std::vector<Vec3> normals;
+    vertexNormals(c->mesh.positions, c->mesh.triangles, normals);
+    expectKernelMatches(name, c->mesh.positions, normals, corData(*c)->centers.centers, c->weights, m);
+}
+
+TEST(CorKernel, MatchesTheReferenceOnAChainTurnedPastHalfATurn) {
+    // 0.5 radians a joint: the quaternions of joints 7 apart (3.5 radians) have a negative
+    // dot whatever their signs, but they share no vertex (3 influences); neighbours do, and
+    // the sign walk must turn them into one hemisphere (the signless path on the pairs).
+    expectChainMatches("a chain at 0.5 rad a joint", 0.5f);
+    // 2.1 radians a joint: joints 1 and 2 apart, which share vertices, are at 2.1 and 4.2
+    // radians, no signs put all three dots >= 0 and the vertices flip weights lane by lane.
+    expectChainMatches("a chain at 2.1 rad a joint", 2.1f);
 }
 
 TEST(CorKernel, AFallbackVertexFollowsLbs) {

@@ -7,8 +7,9 @@
 
 namespace marionette {
 
-// centers: CoR's per-vertex centers in the packed layout (skinPacked).
+// centers, corSharedJointPairs: CoR's per-vertex centers in the packed layout and its
+// weights' joint pairs that share a vertex (skinPacked).
 void skinWithBlend(BlendKind blend, const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options,
-                   std::span<const float> centers = {});
+                   std::span<const float> centers = {}, std::span<const std::int32_t> corSharedJointPairs = {});
 
 }  // namespace marionette

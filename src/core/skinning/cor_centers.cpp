@@ -7,6 +7,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "core/skinning/kernels/kernel_args.hpp"
 #include "core/skinning/packed_skin.hpp"
 
 namespace marionette {
@@ -330,11 +331,48 @@ CorCenters computeCorCenters(const Mesh& mesh, const SkinWeights& w, const CorOp
     return out;
 }
 
+std::vector<std::int32_t> sharedJointPairs(const SkinWeights& weights) {
+    const int joints =
+        weights.joints.empty() ? 0 : static_cast<int>(*std::max_element(weights.joints.begin(), weights.joints.end())) + 1;
+    if (joints > skinning_detail::kCorPaletteJoints) return {};
+    std::vector<std::uint8_t> shares(static_cast<std::size_t>(joints) * joints, 0);
+    for (int v = 0; v < weights.vertexCount(); ++v)
+        for (auto i = weights.offsets[v]; i < weights.offsets[v + 1]; ++i)
+            for (auto k = weights.offsets[v]; k < weights.offsets[v + 1]; ++k)
+                if (weights.weights[i] > 0.0f && weights.weights[k] > 0.0f && weights.joints[i] != weights.joints[k])
+                    shares[weights.joints[i] * joints + weights.joints[k]] = 1;
+    // Breadth first from each joint not reached yet; a pair is listed from the first of its
+    // two joints the walk leaves.
+    std::vector<std::int32_t> pairs;
+    std::vector<std::uint8_t> reached(joints, 0), left(joints, 0);
+    std::vector<int> queue;
+    for (int root = 0; root < joints; ++root) {
+        if (reached[root]) continue;
+        reached[root] = 1;
+        queue.assign(1, root);
+        for (std::size_t i = 0; i < queue.size(); ++i) {
+            const int a = queue[i];
+            left[a] = 1;
+            for (int b = 0; b < joints; ++b) {
+                if (!shares[a * joints + b] || left[b]) continue;
+                pairs.push_back(a);
+                pairs.push_back(b);
+                if (!reached[b]) {
+                    reached[b] = 1;
+                    queue.push_back(b);
+                }
+            }
+        }
+    }
+    return pairs;
+}
+
 std::shared_ptr<const CorData> corData(const Character& c) {
     return c.derived.get<CorData>("cor centers", [&] {
         auto data = std::make_shared<CorData>();
         data->centers = computeCorCenters(c.mesh, c.weights);
         packedSkin(c)->packPositions(data->centers.centers, data->packedCenters);
+        data->sharedJointPairs = sharedJointPairs(c.weights);
         return std::shared_ptr<const CorData>(std::move(data));
     });
 }

@@ -57,11 +57,22 @@ struct CorCenters {
 // The centers of `mesh` under `weights` (one row per vertex).
 CorCenters computeCorCenters(const Mesh& mesh, const SkinWeights& weights, const CorOptions& options = {});
 
+// The joint pairs that some vertex weighs both of (its row's positive weights), flattened
+// (a, b, a, b, ...), each pair once, in the order of a breadth-first walk of the graph they
+// make: each pair's `a` is either a joint of an earlier pair or the first of its connected
+// group. CoR's kernel compares the quaternions of these pairs only: a vertex's blend turns
+// its joints to its heaviest one's hemisphere, so pairs that no vertex holds do not matter
+// (skinPacked, corSharedJointPairs). Empty for skeletons the kernels' hemisphere signs do
+// not cover (past skinning_detail::kCorPaletteJoints joints).
+std::vector<std::int32_t> sharedJointPairs(const SkinWeights& weights);
+
 // The centers of a character, computed on first use and cached on it (Character::derived),
-// with a copy in the packed layout that the CoR kernel reads (PackedSkin::packPositions).
+// with a copy in the packed layout that the CoR kernel reads (PackedSkin::packPositions),
+// and its weights' shared joint pairs.
 struct CorData {
     CorCenters centers;
     std::vector<float> packedCenters;
+    std::vector<std::int32_t> sharedJointPairs;
 };
 std::shared_ptr<const CorData> corData(const Character& character);
 

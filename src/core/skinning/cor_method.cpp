@@ -16,7 +16,8 @@ const SkinningMethod kCenterOfRotationSkinning{
     "cor",
     [](const Character& c) { corData(c); },
     [](const SkinningInputs& in, const SkinningOutputs& out, const SkinOptions& options) {
-        skinWithBlend(BlendKind::CenterOfRotation, in, out, options, corData(in.character)->packedCenters);
+        const auto data = corData(in.character);
+        skinWithBlend(BlendKind::CenterOfRotation, in, out, options, data->packedCenters, data->sharedJointPairs);
     },
 };
 

@@ -54,42 +54,67 @@ BlockKernel kernelFor(SimdLevel level) {
 // CoR's hemisphere rows (kernel_args.hpp): one per joint, for skeletons small enough.
 int corHemisphereRows(int joints) { return joints <= kCorPaletteJoints ? joints : 0; }
 
-// First turns every joint's quaternion to the root's hemisphere (q and -q are the same
-// rotation, and CoR's blend does not change when a joint's sign does). Then row
-// kCorRows + j, entry h: q_j . q_h's sign bit alone (+0 or -0), which the kernel xors into
-// the weight. Plain products and sums (std::fma would be a library call in this file,
-// built for the x86-64 baseline), in a loop over h that the compiler can vectorize: J^2
-// dot products a frame (324 for an 18-joint rig). The kernel's row path sums its own dot
-// with FMAs, so the two may round a dot of about 1e-7 differently: a vertex whose joints
-// are that close to antipodal may take either sign, as the blend is discontinuous there
-// anyway. Returns whether no entry has its sign bit set: then no vertex flips any weight
-// and the kernel skips the signs (kernel_args.hpp, corOneHemisphere).
-bool fillCorHemisphereRows(int joints, int stride, std::vector<float>& table) {
+// The quaternion dot of joints a and b in the table's rows kLbsRows.. (w, x, y, z, each
+// `stride` apart). Plain products and sums (std::fma would be a library call in this file,
+// built for the x86-64 baseline), the same for the hemisphere rows and the pair test.
+float corQuaternionDot(const float* w, int stride, int a, int b) {
+    const float *x = w + stride, *y = x + stride, *z = y + stride;
+    return w[a] * w[b] + x[a] * x[b] + y[a] * y[b] + z[a] * z[b];
+}
+
+void negateCorQuaternion(float* w, int stride, int j) {
+    for (int r = 0; r < 4; ++r) w[r * stride + j] = -w[r * stride + j];
+}
+
+// First turns the joints' quaternions (q and -q are the same rotation, and CoR's blend does
+// not change when a joint's sign does) so that the pairs that share a vertex have dots
+// >= 0 where signs can do it: in sharedPairs' breadth-first order (cor_centers.hpp), each
+// joint reached for the first time is turned to the hemisphere of the joint it is reached
+// from, and each pair after that is checked. Empty sharedPairs: every pair counts, all
+// turned to joint 0's hemisphere. Then row kCorRows + j, entry h: q_j . q_h's sign bit alone
+// (+0 or -0), which the kernel xors into the weight, in a loop over h that the compiler can
+// vectorize: J^2 dot products a frame (324 for an 18-joint rig). The kernel's row path sums
+// its own dot with FMAs, so the two may round a dot of about 1e-7 differently: a vertex
+// whose joints are that close to antipodal may take either sign, as the blend is
+// discontinuous there anyway. Returns whether no pair that counts has a negative dot: then
+// no vertex flips any weight and the kernel skips the signs (kernel_args.hpp,
+// corOneHemisphere).
+bool fillCorHemisphereRows(int joints, int stride, std::span<const std::int32_t> sharedPairs, std::vector<float>& table) {
     float* w = table.data() + static_cast<std::size_t>(kLbsRows) * stride;
-    float* x = w + stride;
-    float* y = x + stride;
-    float* z = y + stride;
-    for (int j = 1; j < joints; ++j)
-        if (w[j] * w[0] + x[j] * x[0] + y[j] * y[0] + z[j] * z[0] < 0.0f) {
-            w[j] = -w[j];
-            x[j] = -x[j];
-            y[j] = -y[j];
-            z[j] = -z[j];
+    bool pairsAgree = true;
+    if (sharedPairs.empty()) {
+        for (int j = 1; j < joints; ++j)
+            if (corQuaternionDot(w, stride, j, 0) < 0.0f) negateCorQuaternion(w, stride, j);
+    } else {
+        thread_local std::vector<std::uint8_t> reached;
+        reached.assign(joints, 0);
+        for (std::size_t i = 0; i + 1 < sharedPairs.size(); i += 2) {
+            const int a = sharedPairs[i], b = sharedPairs[i + 1];
+            reached[a] = 1;  // the first joint of its group, if nothing reached it before
+            const bool negative = corQuaternionDot(w, stride, a, b) < 0.0f;
+            if (reached[b]) {
+                pairsAgree &= !negative;
+            } else {
+                if (negative) negateCorQuaternion(w, stride, b);
+                reached[b] = 1;
+            }
         }
+    }
     bool anyNegative = false;
     for (int j = 0; j < corHemisphereRows(joints); ++j) {
         float* row = table.data() + static_cast<std::size_t>(kCorRows + j) * stride;
         for (int h = 0; h < joints; ++h) {
-            row[h] = std::copysign(0.0f, w[j] * w[h] + x[j] * x[h] + y[j] * y[h] + z[j] * z[h]);
+            row[h] = std::copysign(0.0f, corQuaternionDot(w, stride, j, h));
             anyNegative |= std::signbit(row[h]);
         }
     }
-    return corHemisphereRows(joints) > 0 && !anyNegative;
+    return corHemisphereRows(joints) > 0 && (sharedPairs.empty() ? !anyNegative : pairsAgree);
 }
 
 // One row per transform element, one entry per joint, zero-padded.
 // Returns, for CoR, fillCorHemisphereRows's answer (false for the other methods).
-bool fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<float>& table, int& stride) {
+bool fillJointTable(BlendKind blend, std::span<const Affine> m, std::span<const std::int32_t> corSharedPairs,
+                    std::vector<float>& table, int& stride) {
     const int joints = static_cast<int>(m.size());
     // Whole 32-entry chunks: the AVX-512 permutes read 32 joints at a time.
     stride = std::max(1, (joints + 31) / 32) * 32;
@@ -114,7 +139,7 @@ bool fillJointTable(BlendKind blend, std::span<const Affine> m, std::vector<floa
             for (int r = 0; r < 8; ++r) table[static_cast<std::size_t>(r) * stride + j] = e[r];
         }
     }
-    return blend == BlendKind::CenterOfRotation && fillCorHemisphereRows(joints, stride, table);
+    return blend == BlendKind::CenterOfRotation && fillCorHemisphereRows(joints, stride, corSharedPairs, table);
 }
 
 // LBS's matrices joint by joint, 16 floats each (the table's 12 elements, then zeros), in
@@ -145,7 +170,8 @@ constexpr std::size_t kBlocksPerTask = 128;
 
 void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affine> skinTransforms,
                 std::span<Vec3> positions, std::span<Vec3> normals, const SkinOptions& options,
-                std::span<const float> restPositions, std::span<const float> centers) {
+                std::span<const float> restPositions, std::span<const float> centers,
+                std::span<const std::int32_t> corSharedJointPairs) {
     const auto vertices = static_cast<std::size_t>(packed.vertexCount());
     if (static_cast<int>(skinTransforms.size()) < packed.requiredJoints())
         throw std::invalid_argument("skin: " + std::to_string(skinTransforms.size()) + " joint transforms, the weights use " +
@@ -164,7 +190,7 @@ void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affin
 
     thread_local std::vector<float> table;
     KernelArgs a;
-    a.corOneHemisphere = fillJointTable(blend, skinTransforms, table, a.tableStride);
+    a.corOneHemisphere = fillJointTable(blend, skinTransforms, corSharedJointPairs, table, a.tableStride);
     a.method = blend == BlendKind::LinearBlend      ? KernelMethod::LinearBlend
                : blend == BlendKind::DualQuaternion ? KernelMethod::DualQuaternion
                                                     : KernelMethod::CenterOfRotation;

@@ -15,6 +15,7 @@
 // shading takes those from the skinned positions (faceNormals()).
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -50,8 +51,12 @@ struct SkinOptions {
 // layout (PackedSkin::packPositions), for a deformer that corrects the rest shape first.
 // centers: CenterOfRotation's per-vertex centers p* in that layout too (cor_centers.hpp);
 // required for it (std::invalid_argument otherwise), ignored by the other blends.
+// corSharedJointPairs: the weights' joint pairs that share a vertex (sharedJointPairs(),
+// cor_centers.hpp), for CoR's test of whether any vertex needs a weight's sign flipped;
+// empty: every pair of joints is taken to share one (the same result, sometimes slower).
 void skinPacked(const PackedSkin& packed, BlendKind blend, std::span<const Affine> skinTransforms,
                 std::span<Vec3> positions, std::span<Vec3> normals = {}, const SkinOptions& options = {},
-                std::span<const float> restPositions = {}, std::span<const float> centers = {});
+                std::span<const float> restPositions = {}, std::span<const float> centers = {},
+                std::span<const std::int32_t> corSharedJointPairs = {});
 
 }  // namespace marionette

@@ -24,8 +24,10 @@ namespace {
 // table's rows cost an address computation each), and takes each lane's hemisphere sign
 // from the table's hemisphere rows (kernel_args.hpp): one fetch by the lane's heaviest
 // joint and one xor, instead of fetching 16 entries per lane and influence row and a
-// 4-term dot. Where no pair of the joints' quaternions has a negative dot (the table tells,
-// kernel_args.hpp), no weight flips and kFlips = false skips the signs altogether.
+// 4-term dot. Where no pair of joints that share a vertex has a negative quaternion dot
+// (the table's signs chosen for it, kernel_args.hpp), no weight flips and kFlips = false
+// skips the signs altogether: the per-lane signs cost a fifth of the tube's time, the
+// pivot's joint row being a stream of its own.
 template <class S, class F, bool kNormals, bool kFlips>
 void corBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;

@@ -62,8 +62,9 @@ struct KernelArgs {
     const float* bindNormals = nullptr;  // nullptr: positions only
     // CoR only: each vertex's center of rotation, in the same layout as bindPositions.
     const float* centers = nullptr;
-    // CoR only: every pair of the table's quaternions has a dot >= 0 (the hemisphere rows
-    // hold no sign), so no vertex flips a weight and the kernel reads no hemisphere.
+    // CoR only: every pair of the table's quaternions that shares a vertex has a dot >= 0
+    // (the hemisphere rows hold no sign where any vertex would read it), so no vertex flips
+    // a weight and the kernel reads no hemisphere (fast_skinning.cpp, fillCorHemisphereRows).
     bool corOneHemisphere = false;
     const float* table = nullptr;
     int tableStride = 0;
