@@ -315,10 +315,10 @@ TEST(CorKernel, SharedJointPairsAreListedBreadthFirst) {
 
 // A tube along a chain whose joint j turns by `step` radians times j about the tube's axis
 // (world rotations: the quaternions of joints far apart point into opposite hemispheres).
-void expectChainMatches(const std::string& name, float step) {
+void expectChainMatches(const std::string& name, float step, int influences) {
     TubeRigSpec spec;
     spec.joints = 12;
-    spec.influences = 3;
+    spec.influences = influences;
     spec.rings = 60;
     spec.sides = 8;
     const CharacterPtr c = makeTubeRig(spec);
@@ -334,12 +334,14 @@ void expectChainMatches(const std::string& name, float step) {
 
 TEST(CorKernel, MatchesTheReferenceOnAChainTurnedPastHalfATurn) {
     // 0.5 radians a joint: the quaternions of joints 7 apart (3.5 radians) have a negative
-    // dot whatever their signs, but they share no vertex (3 influences); neighbours do, and
-    // the sign walk must turn them into one hemisphere (the signless path on the pairs).
-    expectChainMatches("a chain at 0.5 rad a joint", 0.5f);
+    // dot whatever their signs, but they share no vertex; neighbours do, and the sign walk
+    // must turn them into one hemisphere (the signless path on the pairs). With 2
+    // influences the pairs make a path, so no later pair would catch a turn left out.
+    expectChainMatches("a chain at 0.5 rad a joint, 2 influences", 0.5f, 2);
+    expectChainMatches("a chain at 0.5 rad a joint, 3 influences", 0.5f, 3);
     // 2.1 radians a joint: joints 1 and 2 apart, which share vertices, are at 2.1 and 4.2
     // radians, no signs put all three dots >= 0 and the vertices flip weights lane by lane.
-    expectChainMatches("a chain at 2.1 rad a joint", 2.1f);
+    expectChainMatches("a chain at 2.1 rad a joint", 2.1f, 3);
 }
 
 TEST(CorKernel, AFallbackVertexFollowsLbs) {
