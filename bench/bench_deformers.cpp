@@ -124,8 +124,9 @@ void skin(benchmark::State& state, const SkinningMethod* method, Rig which) {
 }
 
 // The pose above with two joints turned 100 degrees more about opposite directions of one
-// axis: their quaternions' dot is negative whatever their signs, so CoR's kernel takes its
-// path with per-lane hemisphere signs (kernel_args.hpp, corOneHemisphere).
+// axis: their quaternions' dot is negative whatever their signs. CoR's kernel takes its path
+// with per-lane hemisphere signs only where two such joints share a vertex (kernel_args.hpp,
+// corOneHemisphere), which the first and last joints do not on these rigs.
 AffineList posedWithFlips(const Character& c) {
     AffineList m = posedTransforms(c);
     const int a = 1, b = c.skeleton.size() - 1;
@@ -134,8 +135,38 @@ AffineList posedWithFlips(const Character& c) {
     return m;
 }
 
-// Whether some pair of M_j's rotations has a negative quaternion dot with any signs: as
-// fast_skinning.cpp decides it (each turned to joint 0's hemisphere, then every pair).
+// The pose above with joint j turned 2.1 j radians more about x: joints 1 and 2 apart are
+// 2.1 and 4.2 radians apart, and where three such joints share vertices no choice of signs
+// keeps their quaternions' dots >= 0, so CoR's kernel takes its path with per-lane signs.
+AffineList posedWithSharedFlips(const Character& c) {
+    AffineList m = posedTransforms(c);
+    for (int j = 1; j < c.skeleton.size(); ++j)
+        m[j].linear() = (Eigen::AngleAxisf(2.1f * j, Vec3::UnitX()) * Quat(m[j].linear())).toRotationMatrix();
+    return m;
+}
+
+// Whether CoR's kernel needs per-lane signs for M: as fast_skinning.cpp decides it, each
+// joint turned to the hemisphere of the one the walk of the shared pairs reaches it from
+// (cor_centers.hpp), then every pair checked.
+bool corNeedsSigns(const AffineList& m, const std::vector<std::int32_t>& pairs) {
+    std::vector<Quat> q;
+    for (const Affine& t : m) q.emplace_back(t.linear());
+    std::vector<bool> reached(q.size(), false);
+    for (std::size_t i = 0; i + 1 < pairs.size(); i += 2) {
+        const int a = pairs[i], b = pairs[i + 1];
+        reached[a] = true;
+        if (reached[b]) {
+            if (q[a].dot(q[b]) < 0) return true;
+        } else {
+            if (q[a].dot(q[b]) < 0) q[b].coeffs() = -q[b].coeffs();
+            reached[b] = true;
+        }
+    }
+    return false;
+}
+
+// Whether some pair of M_j's rotations has a negative quaternion dot with any signs (each
+// turned to joint 0's hemisphere, then every pair), whether they share a vertex or not.
 bool weightsCanFlip(const AffineList& m) {
     std::vector<Quat> q;
     for (const Affine& t : m) {
@@ -152,11 +183,13 @@ bool weightsCanFlip(const AffineList& m) {
 // CoR against LBS on a loaded machine: the two calls alternate, each timed alone, and
 // each method keeps its fastest call (the one no other process interrupted), so that both
 // see the same minutes of load; `ratio` is CoR's fastest over LBS's (args: threads; flips:
-// 0 the pose above, whose joints need no sign flip, 1 posedWithFlips).
+// 0 posedTransforms, 1 posedWithFlips, 2 posedWithSharedFlips; counters: flips, whether
+// some pair of joints is antipodal, and signs, whether CoR's kernel reads per-lane signs).
 void CorOverLbs(benchmark::State& state, Rig which) {
     const CharacterPtr c = rig(which);
-    const AffineList m = state.range(1) ? posedWithFlips(*c) : posedTransforms(*c);
+    const AffineList m = state.range(1) == 2 ? posedWithSharedFlips(*c) : state.range(1) ? posedWithFlips(*c) : posedTransforms(*c);
     state.counters["flips"] = weightsCanFlip(m);
+    state.counters["signs"] = corNeedsSigns(m, corData(*c)->sharedJointPairs);
     SkinOptions options;
     options.pool = &pool(static_cast<int>(state.range(0)));
     options.maxThreads = static_cast<int>(state.range(0));
@@ -294,6 +327,8 @@ const bool kRegistered = [] {
         auto* b = benchmark::RegisterBenchmark(("CorOverLbs/" + std::string(kRigNames[which])).c_str(), CorOverLbs, which);
         b->ArgNames({"threads", "flips"})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMicrosecond)->MinTime(which == kTube1M ? 3.0 : 1.0);
         if (which == kTube1M) b->Args({2, 0})->Args({2, 1});
+        b->Args({1, 2});
+        if (which == kTube1M) b->Args({2, 2});
     }
     for (Rig which : {kModel1, kTube1M})
         benchmark::RegisterBenchmark(("Psd8/lbs/" + std::string(kRigNames[which])).c_str(), Psd8, which)
