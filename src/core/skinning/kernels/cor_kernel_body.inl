@@ -26,8 +26,8 @@ namespace {
 // joint and one xor, instead of fetching 16 entries per lane and influence row and a
 // 4-term dot. Where no pair of joints that share a vertex has a negative quaternion dot
 // (the table's signs chosen for it, kernel_args.hpp), no weight flips and kFlips = false
-// skips the signs altogether: the per-lane signs cost a fifth of the tube's time, the
-// pivot's joint row being a stream of its own.
+// skips the signs altogether: the per-lane signs cost about 15% of CoR's time on the 1M
+// tube (a permute and an xor per palette joint, and the joints row r0, read only for them).
 template <class S, class F, bool kNormals, bool kFlips>
 void corBlocks(const KernelArgs& a, std::size_t b0, std::size_t b1) {
     using V = typename S::V;
