@@ -146,15 +146,19 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 // 16 8-bit or 16-bit integers as 16 floats. (GCC 12's own intrinsics seed these
 // conversions with an "undefined" register, which -Wmaybe-uninitialized reports as ours:
 // GCC bug 105593, fixed in GCC 13.)
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 __attribute__((target("avx512f,avx512bw"))) inline __m512 widen(const std::int8_t* q) {
     return _mm512_cvtepi32_ps(_mm512_cvtepi8_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(q))));
 }
 __attribute__((target("avx512f,avx512bw"))) inline __m512 widen(const std::int16_t* q) {
     return _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(q))));
 }
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 // x, y, z (a block's rows) += w * each row of 48 integers, for entries [begin, end).
 template <class Integer>
