@@ -166,9 +166,11 @@ void fillCorQuaternions(const std::vector<float>& table, int stride, std::size_t
 // How far ahead LBS asks for its blocks' data (kernel_body.inl) when a call's data do not
 // fit in the last-level cache, and so come from memory on every call. Measured on the AMD
 // EPYC of docs/performance.md (thread CPU time, distances alternated call by call): at 1M
-// vertices (80 MB) 4 to 8 blocks ahead took 6-7% less time than none; at 13k to 100k
-// vertices, in the caches, any distance took 3-6% more, so those calls ask for nothing.
-constexpr std::size_t kPrefetchBlocks = 4;
+// vertices (80 MB) 4 to 8 blocks ahead took 6-7% less time than none, and on a quiet
+// machine `bench skin` at 8 beat 4 in each of 7 alternating pairs (1.70-1.86 ns a vertex
+// against 1.80-1.90; 12 was no better than 8, 16 worse); at 13k to 100k vertices, in the
+// caches, any distance took 3-6% more, so those calls ask for nothing.
+constexpr std::size_t kPrefetchBlocks = 8;
 
 // Whether the bytes an LBS call streams, roughly (the rows, the rest and output x y z sets),
 // exceed a last-level cache: 32 MiB, one Zen core complex's L3. (sysconf's figure is no
